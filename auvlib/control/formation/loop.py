@@ -23,8 +23,13 @@ states are frozen; its role is "failed". A follower whose local leader has faile
 the next vehicle up the chain with the composed offset
 (:meth:`auvlib.formation.Formation.effective_slot`), so it keeps its place in the shape.
 
-**Collision avoidance** is the predictive avoid-robot schema of
-:mod:`auvlib.control.formation.avoidance`.
+**Safety.** ``safety`` picks the scheme (:class:`~auvlib.control.formation.safety.SafetyFilter`):
+the control-barrier-function filter of :mod:`auvlib.control.formation.safety` on each follower's
+(T, delta_r), with the formation law's command as the nominal; or the predictive avoid-robot
+heuristic of :mod:`auvlib.control.formation.avoidance`; or neither. Without ``safety`` the loop
+is what it was before the filter existed: the heuristic, on or off as ``avoidance`` says. The
+signals ``cbf_active`` and ``cbf_infeasible`` count the followers whose filter changed the
+command, and those for which no command in the actuator box met every barrier condition.
 
 ``printed_angle=True`` computes the r_L d terms of the desired point's velocity with the angle
 theta_delta - psi_L - psi_F of (4.17)-(4.20), (4.27) as printed (errata 12), to show what the
@@ -33,6 +38,7 @@ slip does in simulation.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -56,6 +62,7 @@ from .backstepping import (
     backstepping_law,
 )
 from .fuzzy import FuzzySettings, fuzzy_law
+from .safety import SafetyFilter, cbf_filter, compensate
 from .vector import (
     AV,
     EXTRA_SIGNALS,
@@ -81,6 +88,7 @@ from .vector import (
     VIRTUAL_R_TAU,
     VL,
     H,
+    SF,
     min_separation,
     vehicle_kinematics,
     virtual_eval,
@@ -121,6 +129,12 @@ def _eval(t, x, p, dx, sig, want):
     av = int(p[H.avoid_at])
     law = int(p[H.law])
     printed = p[H.printed] > 0.0
+    sf = int(p[H.safety_at])
+    nw = n if p[sf + SF.cbf] != 0.0 else 0
+    wa = np.empty((nw, 2))
+    wb = np.empty(nw)
+    n_active = 0.0
+    n_infeasible = 0.0
     Vcx = p[fp + PL.V_cx]
     Vcy = p[fp + PL.V_cy]
     # ---- the leader
@@ -231,6 +245,14 @@ def _eval(t, x, p, dx, sig, want):
             dr = 0.0
             for q in range(6, N_FOLLOWER_STATES):
                 df[q] = 0.0
+        elif nw > 0:
+            Tf, drf, act, infs = cbf_filter(k, t, x, p, dx, fp, fm, T0, dr, wa, wb)
+            if act > 0.0:
+                if law == LAW_BS:
+                    compensate(xf, p, g, fm, df, dr, drf)
+                T0, dr = Tf, drf
+            n_active += act
+            n_infeasible += infs
         Ta, dra = models.plant_rhs(xf, T0, dr, p, fp, df)
         if want:
             so = N_LSIG + (k - 1) * N_FS
@@ -263,6 +285,8 @@ def _eval(t, x, p, dx, sig, want):
             sig[so + FS.extra_11] = ex11
     if want:
         sig[N_LSIG + (n - 1) * N_FS] = min_separation(x, p)
+        sig[N_LSIG + (n - 1) * N_FS + 1] = n_active
+        sig[N_LSIG + (n - 1) * N_FS + 2] = n_infeasible
 
 
 @jit()
@@ -348,6 +372,7 @@ def formation_loop(
     leader_gains: pf.CorrectedGains | None = None,
     leader_speed: float = 1.0,
     avoidance: Avoidance | None = None,
+    safety: SafetyFilter | None = None,
     failures: dict | None = None,
     follower_model: str = "thesis",
     printed_angle: bool = False,
@@ -371,7 +396,12 @@ def formation_loop(
     leader_gains : chapter 3's :class:`~auvlib.control.path_following.CorrectedGains` (default:
         its recommended ones; its u_d is the leader's speed)
     leader_speed : speed of a virtual leader [m/s], in (0, 2.5]
-    avoidance : :class:`Avoidance` (default: on, safety radius 5 m)
+    avoidance : :class:`Avoidance` (default: on, safety radius 5 m); its settings serve the
+        heuristic; with ``safety`` given, its switch and safety radius follow ``safety``
+    safety : :class:`~auvlib.control.formation.safety.SafetyFilter` or None: "cbf", "heuristic"
+        or "off", and the safety radius in hull lengths. None (default): the heuristic as
+        ``avoidance`` says, exactly as before the filter (so chapter 4's published runs stay
+        as they are); the CLI's default is "cbf"
     failures : {follower id: failure time [s]}: thrust and rudder 0 from then on
     follower_model : "thesis": (4.6)-(4.8), no rudder force in sway (default); "full": the
         vehicle model (3.2)-(3.4) with it. The law is designed on the thesis's model either way.
@@ -379,8 +409,9 @@ def formation_loop(
     params, limits, current : vehicle (all vehicles alike, sec. 4.3), actuator limits (chapter
         3's defaults), current
 
-    Raises ValueError for a bad argument, and if the avoidance clearance is not below the
-    closest two places of the shape (the schema would fight the formation).
+    Raises ValueError for a bad argument, if the avoidance clearance is not below the
+    closest two places of the shape (the schema would fight the formation), and if the safety
+    filter's barrier distance is not below them either.
     """
     if not isinstance(formation, Formation):
         raise TypeError(
@@ -397,6 +428,18 @@ def formation_loop(
     avoidance = Avoidance() if avoidance is None else avoidance
     if not isinstance(avoidance, Avoidance):
         raise TypeError(f"avoidance must be an Avoidance, got {type(avoidance).__name__}")
+    if safety is None:
+        mode = "heuristic" if avoidance.enabled else "off"
+        safety_block = {"cbf": 0.0, "radius": avoidance.safety_radius, "lookahead": 0.0, "rate": 0.0}
+    else:
+        if not isinstance(safety, SafetyFilter):
+            raise TypeError(f"safety must be a SafetyFilter, got {type(safety).__name__}")
+        safety.check_formation(formation)
+        mode = safety.mode
+        avoidance = dataclasses.replace(
+            avoidance, enabled=mode == "heuristic", safety_radius=safety.radius
+        )
+        safety_block = safety.kernel_params()
     validate.flag("printed_angle", printed_angle)
     rc = avoidance.clearance_for(formation)
     dmin = formation.min_slot_distance()
@@ -467,6 +510,7 @@ def formation_loop(
             "enabled": avoidance.enabled,
             "fuzzy_lead": avoidance.fuzzy_lead,
         },
+        safety=safety_block,
         vehicles=vehicles,
         fuzzy=fpart,
     )
@@ -481,7 +525,7 @@ def formation_loop(
     per = FOLLOWER_SIGNALS + EXTRA_SIGNALS[law]
     for k in range(1, n):
         sig += tuple(f"{nm}_{k}" for nm in per)
-    sig += ("min_separation",)
+    sig += ("min_separation", "cbf_active", "cbf_infeasible")
     spec = FormationSpec(
         formation=formation,
         path=path,
@@ -492,6 +536,8 @@ def formation_loop(
         leader_gains=lloop.spec.gains if leader == "corrected" else None,
         leader_speed=U,
         avoidance=avoidance,
+        safety=safety,
+        safety_mode=mode,
         clearance=rc,
         failure_times=tfail,
         follower_model=follower_model,
@@ -544,6 +590,10 @@ class FormationSpec:
         The leader's cruise speed [m/s].
     avoidance : Avoidance
         The avoidance schema.
+    safety : SafetyFilter or None
+        The safety scheme as given (None: the heuristic as ``avoidance`` says).
+    safety_mode : str
+        The scheme flown: "cbf", "heuristic" or "off".
     clearance : float
         Its clearance r_c [m] for this formation.
     failure_times : numpy.ndarray
@@ -573,6 +623,8 @@ class FormationSpec:
     leader_gains: object
     leader_speed: float
     avoidance: Avoidance
+    safety: SafetyFilter | None
+    safety_mode: str
     clearance: float
     failure_times: np.ndarray
     follower_model: str

@@ -2,7 +2,8 @@
 
 :data:`LAYOUT` (:mod:`auvlib.layout`) holds the leader's own vector (chapter 3's corrected-law
 layout, or :data:`VIRTUAL`), the followers' plant, the coefficients their law believes, the gains,
-the avoidance settings, one :data:`VEHICLE` block per follower and the fuzzy tables. The state
+the avoidance settings, the safety filter's, one :data:`VEHICLE` block per follower and the fuzzy
+tables. The state
 holds the leader's slice first, then 11 states per follower. The small compiled accessors below
 (:func:`state_offset`, :func:`vehicle_kinematics`, ...) are what the loop's right-hand side and
 the avoidance schema use to find a vehicle in them.
@@ -37,6 +38,9 @@ __all__ = [
     "N_LSIG",
     "VEHICLE",
     "AVOID",
+    "SAFETY",
+    "SAFETY_MODES",
+    "SF",
     "VIRTUAL",
     "LAYOUT",
     "H",
@@ -150,6 +154,18 @@ AVOID = Block(
         Field("fuzzy_lead", doc="lead of the fuzzy follower's desired point [s]"),
     ],
 )
+#: The safety modes: none, the avoid-robot heuristic, the control-barrier-function filter.
+SAFETY_MODES = ("off", "heuristic", "cbf")
+#: The safety filter's settings (:class:`auvlib.control.formation.safety.SafetyFilter`).
+SAFETY = Block(
+    "safety",
+    [
+        Field("cbf", doc="1.0: the CBF filter acts on every follower's commands, 0.0: not"),
+        Field("radius", doc="r_s, the safety radius [m]"),
+        Field("lookahead", doc="l, the look-ahead of the barrier's points [m]"),
+        Field("rate", doc="lambda of the high-order barrier [1/s]"),
+    ],
+)
 #: A virtual leader's part: its speed and its path.
 VIRTUAL = Layout(
     "virtual leader",
@@ -168,6 +184,7 @@ LAYOUT = Layout(
         Part("model", COEFFICIENTS),
         Part("gains", GAINS),
         Part("avoid", AVOID),
+        Part("safety", SAFETY),
         Part("vehicles", VEHICLE, repeat=True),
         Part("fuzzy"),
     ],
@@ -177,6 +194,7 @@ H = LAYOUT.H
 N_VEHICLE = VEHICLE.size  # numba reads ints, not Blocks
 VEH = VEHICLE.index
 AV = AVOID.index
+SF = SAFETY.index
 VH = VIRTUAL.H
 VL = VIRTUAL.index("speed")
 PL = PLANT.index
