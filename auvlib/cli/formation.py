@@ -1,8 +1,9 @@
 """``python -m auvlib simulate formation``: one formation run (chapter 4) and its metrics.
 
 Unset flags take the recommended defaults, which pass every acceptance scenario: the
-backstepping follower (:class:`auvlib.control.formation.BacksteppingGains`), the avoidance
-schema, chapter 3's corrected leader at 1 m/s, a triangle of two followers 20 m apart on a
+backstepping follower (:class:`auvlib.control.formation.BacksteppingGains`), the barrier safety
+filter (:mod:`auvlib.control.formation.safety`, safety radius 1.2 hull lengths), chapter 3's
+corrected leader at 1 m/s, a triangle of two followers 20 m apart on a
 counter-clockwise circle of R = 50 m, followers scattered within 30 m of their places (seed 0),
 900 s. JSON keys, once published, stay stable.
 """
@@ -24,8 +25,9 @@ from ._common import (
 )
 from ._paths import add_path_arguments, path_from_args
 
-__all__ = ["SHAPES", "PATHS", "LAWS", "register_simulation"]
+__all__ = ["SHAPES", "PATHS", "LAWS", "SAFETY", "register_simulation"]
 
+SAFETY = ("cbf", "heuristic", "off")
 SHAPES = ("triangle", "wedge", "line", "column", "diamond")
 PATHS = ("circle", "line", "lemniscate", "line-arc-line")
 LAWS = ("backstepping", "fuzzy")
@@ -108,7 +110,21 @@ def register_simulation(group) -> None:
     )
     p.add_argument("--seed", type=integer(0, 2**31 - 1), default=0, help="start seed (default 0)")
     p.add_argument(
-        "--no-avoidance", action="store_true", help="switch the collision-avoidance schema off"
+        "--safety",
+        choices=SAFETY,
+        default=None,
+        help="cbf: the control-barrier-function filter on thrust and rudder (default); "
+        "heuristic: the predictive avoid-robot schema; off: neither",
+    )
+    p.add_argument(
+        "--safety-radius",
+        type=real(1.0, 5.0, unit="hull lengths"),
+        default=1.2,
+        help="distance every pair is to stay above, in hull lengths (INFANTE: 4.215 m; "
+        "default 1.2 = 5.06 m)",
+    )
+    p.add_argument(
+        "--no-avoidance", action="store_true", help="the same as --safety off (kept for scripts)"
     )
     add_current_argument(p)
     add_integrator_arguments(p)
@@ -116,14 +132,28 @@ def register_simulation(group) -> None:
 
 
 def _run(args) -> int:
+    import numpy as np
+
     from .. import formation as fm
     from ..control.formation import Avoidance, formation_loop, scattered_start, track
+    from ..control.formation.safety import SafetyFilter
     from ..control.formation.scenarios import rudder_extremes
     from ..control.path_following import CorrectedGains
     from ..metrics_formation import formation_metrics
     from ..sim import simulate
 
     form = fm.make_formation(args.shape, args.followers, args.spacing, topology=args.topology)
+    mode = args.safety or ("off" if args.no_avoidance else "cbf")
+    if args.no_avoidance and args.safety not in (None, "off"):
+        raise UsageError(f"argument --no-avoidance: not allowed with --safety {args.safety}")
+    safety = SafetyFilter(mode, radius_hulls=args.safety_radius)
+    dmin = form.min_slot_distance()
+    if mode == "cbf" and not safety.barrier_distance < dmin:
+        raise UsageError(
+            f"argument --spacing: spacing too small for the safety filter: the closest places "
+            f"are {dmin:.3g} m apart, the barrier distance (radius + 2 look-ahead) is "
+            f"{safety.barrier_distance:.3g} m (a larger --spacing or a smaller --safety-radius)"
+        )
     failures = None
     if args.fail:
         failures = {}
@@ -140,7 +170,7 @@ def _run(args) -> int:
         args.law,
         failures=failures,
         follower_model=args.follower_model,
-        avoidance=Avoidance(enabled=not args.no_avoidance),
+        safety=safety,
         current=current_from_args(args, below=CorrectedGains().u_d, below_flag="the leader's u_d"),
     )
     x0 = scattered_start(loop, seed=args.seed)
@@ -162,6 +192,11 @@ def _run(args) -> int:
         "min_separation_time_s": finite_or_none(d["min_separation_time_s"]),
         "min_separation_pair": d["min_separation_pair"],
         "safety_radius_m": d["safety_radius_m"],
+        "safety": mode,
+        "safety_radius_hulls": args.safety_radius,
+        "separation_violations": int(np.sum(res["min_separation"] < safety.radius)),
+        "cbf_active_samples": int(np.sum(res["cbf_active"] > 0)),
+        "cbf_infeasible_samples": int(np.sum(res["cbf_infeasible"] > 0)),
         "form_tolerance_m": d["tolerance_m"],
         "formed": d["formed"],
         "time_to_form_s": finite_or_none(d["time_to_form_s"]),

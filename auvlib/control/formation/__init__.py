@@ -6,7 +6,9 @@
 - :mod:`.loop`: :func:`formation_loop`, one compiled closed loop over the leader (chapter 3's
   corrected law, or a virtual leader) and all followers, with failures and re-attachment; its
   parameter vector is :mod:`.vector`'s, its avoid-robot schema :mod:`.avoidance`'s
-  (:class:`Avoidance`); :mod:`.starts` gives its initial states and runs it;
+  (:class:`Avoidance`), its barrier safety filter :mod:`.safety`'s (:class:`SafetyFilter`);
+  :mod:`.starts` gives its initial states and runs it; :mod:`.separation` runs seeded random
+  starts per safety mode;
 - :mod:`.scenarios`: the acceptance scenarios and Table 4.4's.
 
 The steps V_1F -> V_4F as checkable claims are in :mod:`auvlib.derivations.formation`.
@@ -19,6 +21,7 @@ from .avoidance import Avoidance
 from .backstepping import FOLLOWER_STATES, BacksteppingGains, backstepping_law
 from .fuzzy import FLCTable, FuzzySettings, interpolation_error, tabulate
 from .loop import FormationSpec, LoopLayout, formation_loop, layout, leader_path, leader_speed
+from .safety import SafetyFilter
 from .starts import RUN_OPTIONS, default_leader_state, initial_state, run, scattered_start, track
 from .vector import LAWS, LEADERS
 
@@ -41,6 +44,7 @@ __all__ = [
     "leader_path",
     "leader_speed",
     "RUN_OPTIONS",
+    "SafetyFilter",
     "run",
     "scattered_start",
     "tabulate",

@@ -82,13 +82,13 @@ from .vector import (
     N_LSIG,
     N_VEHICLE,
     PL,
+    SF,
     VEH,
     VIRTUAL,
     VIRTUAL_LEADER_STATES,
     VIRTUAL_R_TAU,
     VL,
     H,
-    SF,
     min_separation,
     vehicle_kinematics,
     virtual_eval,
@@ -430,7 +430,8 @@ def formation_loop(
         raise TypeError(f"avoidance must be an Avoidance, got {type(avoidance).__name__}")
     if safety is None:
         mode = "heuristic" if avoidance.enabled else "off"
-        safety_block = {"cbf": 0.0, "radius": avoidance.safety_radius, "lookahead": 0.0, "rate": 0.0}
+        safety_block = {"cbf": 0.0, "radius": avoidance.safety_radius}
+        safety_block.update(lookahead=0.0, rate=0.0)
     else:
         if not isinstance(safety, SafetyFilter):
             raise TypeError(f"safety must be a SafetyFilter, got {type(safety).__name__}")

@@ -17,7 +17,7 @@ the rudder reaches directly:
 with (u_dot, v_dot, r_dot) of (3.2)-(3.4) affine in (T, delta_r). For a pair (i, j), with
 q = z_i - z_j and w = z_dot_i - z_dot_j,
 
-    h = |q|^2 - D^2,  D = r_s + 2 l,   h_dot = 2 q.w,   h_ddot = 2 |w|^2 + 2 q.(z_ddot_i - z_ddot_j).
+    h = |q|^2 - D^2,  D = r_s + 2 l,  h_dot = 2 q.w,  h_ddot = 2 |w|^2 + 2 q.(z_ddot_i - z_ddot_j).
 
 Since abs(p_i - p_j) >= abs(z_i - z_j) - 2 l, h >= 0 keeps the centres at least r_s apart. h has
 relative degree 2 in the commands, so the filter enforces the high-order (exponential) barrier
