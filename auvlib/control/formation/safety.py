@@ -195,6 +195,12 @@ def box_qp(x0, y0, xlo, xhi, ylo, yhi, A, b, m):
     tuple
         (x, y, feasible (bool), worst margin at (x, y)).
     """
+    if xlo <= x0 <= xhi and ylo <= y0 <= yhi:
+        worst = math.inf
+        for j in range(m):
+            worst = min(worst, A[j, 0] * x0 + A[j, 1] * y0 - b[j])
+        if worst >= -_TOL:
+            return x0, y0, True, worst
     n = m + 4
     LA0 = (1.0, -1.0, 0.0, 0.0)
     LA1 = (0.0, 0.0, 1.0, -1.0)
@@ -402,13 +408,9 @@ def cbf_filter(k, t, x, p, dx, fp, fm, T0, dr0, A, bb):
         return T0, dr0, 0.0, infeasible
     s0x = min(max(T0, Tlo), Thi) / Thi
     s0y = min(max(dr0, -dmax), dmax) / dmax
-    ok = True
-    for q in range(m):
-        if A[q, 0] * s0x + A[q, 1] * s0y < bb[q] - _TOL:
-            ok = False
-    if ok:
-        return T0, dr0, 0.0, infeasible
     sx, sy, feas, _ = box_qp(s0x, s0y, Tlo / Thi, 1.0, -1.0, 1.0, A, bb, m)
+    if feas and sx == s0x and sy == s0y:  # the nominal keeps every condition
+        return T0, dr0, 0.0, infeasible
     if not feas:
         infeasible = 1.0
     return sx * Thi, sy * dmax, 1.0, infeasible
