@@ -30,9 +30,13 @@ def test_box_qp_matches_scipy_on_feasible_programs():
         m = int(rng.integers(1, 5))
         x0, y0, A, b = _random_qp(rng, m)
         x, y, feas, worst = box_qp(x0, y0, -0.5, 1.0, -1.0, 1.0, A, b, m)
-        cons = [{"type": "ineq", "fun": lambda s, a=a, c=c: a @ s - c} for a, c in zip(A, b)]
+        cons = [
+            {"type": "ineq", "fun": lambda s, a=a, c=c: a @ s - c}
+            for a, c in zip(A, b, strict=True)
+        ]
+        s0 = np.array([x0, y0])
         ref = minimize(
-            lambda s: (s[0] - x0) ** 2 + (s[1] - y0) ** 2,
+            lambda s, s0=s0: float(np.sum((s - s0) ** 2)),
             [0.25, 0.0],
             bounds=[(-0.5, 1.0), (-1.0, 1.0)],
             constraints=cons,

@@ -36,7 +36,7 @@ def test_pair_barrier_reads_the_distance():
     X = 0.5 * (lo + hi)[None, :].repeat(2, axis=0)
     g = ds.pair_barrier(loop, 1, 2, X)
     sf = loop.spec.safety
-    assert np.allclose(g["h"], -sf.barrier_distance**2)  # both followers at the box's centre
+    assert np.allclose(g["h"], -(sf.barrier_distance**2))  # both followers at the box's centre
     with pytest.raises(ValueError, match="safety"):
         from auvlib import formation as fm
         from auvlib import paths

@@ -135,7 +135,7 @@ def _run(args) -> int:
     import numpy as np
 
     from .. import formation as fm
-    from ..control.formation import Avoidance, formation_loop, scattered_start, track
+    from ..control.formation import formation_loop, scattered_start, track
     from ..control.formation.safety import SafetyFilter
     from ..control.formation.scenarios import rudder_extremes
     from ..control.path_following import CorrectedGains
