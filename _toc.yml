@@ -18,6 +18,7 @@ parts:
     chapters:
       - file: notebooks/04_formation_backstepping
       - file: notebooks/04b_formation_fuzzy
+      - file: notebooks/04c_formation_real_link
       - file: notebooks/04_exercises
   - caption: 5. Visualisation and hardware
     chapters:
@@ -86,10 +87,13 @@ parts:
           - file: book/api/auvlib/control/formation/fuzzy
           - file: book/api/auvlib/control/formation/vector
           - file: book/api/auvlib/control/formation/avoidance
+          - file: book/api/auvlib/control/formation/safety
           - file: book/api/auvlib/control/formation/loop
           - file: book/api/auvlib/control/formation/starts
           - file: book/api/auvlib/control/formation/scenarios
+          - file: book/api/auvlib/control/formation/separation
           - file: book/api/auvlib/derivations/formation
+          - file: book/api/auvlib/derivations/safety
           - file: book/api/auvlib/control/autopilot
           - file: book/api/auvlib/control/virtual_structure
           - file: book/api/auvlib/control/behaviour_based

@@ -17,7 +17,7 @@ the rudder reaches directly:
 with (u_dot, v_dot, r_dot) of (3.2)-(3.4) affine in (T, delta_r). For a pair (i, j), with
 q = z_i - z_j and w = z_dot_i - z_dot_j,
 
-    h = |q|^2 - D^2,  D = r_s + 2 l,  h_dot = 2 q.w,  h_ddot = 2 |w|^2 + 2 q.(z_ddot_i - z_ddot_j).
+    h = q.q - D^2,  D = r_s + 2 l,  h_dot = 2 q.w,  h_ddot = 2 w.w + 2 q.(z_ddot_i - z_ddot_j).
 
 Since abs(p_i - p_j) >= abs(z_i - z_j) - 2 l, h >= 0 keeps the centres at least r_s apart. h has
 relative degree 2 in the commands, so the filter enforces the high-order (exponential) barrier
@@ -27,7 +27,7 @@ condition (Nguyen and Sreenath 2016; Xiao and Belta 2019) with psi_1 = h_dot + l
 
 which is affine in (T_i, delta_r_i). **Who yields**: the leader and a failed vehicle do not; a
 follower facing one enforces (C) in full with the other's actual acceleration. Two followers
-share (C) (Wang, Ames and Egerstedt 2017): each enforces 2 q.z_ddot_own + (2|w|^2 + 2 lambda
+share (C) (Wang, Ames and Egerstedt 2017): each enforces 2 q.z_ddot_own + (2 w.w + 2 lambda
 h_dot + lambda^2 h)/2 >= 0 with its own acceleration only, and the two halves add to (C).
 
 **The quadratic program.** Per follower: minimise ((T - T_0)/T_max)^2 + ((delta_r - delta_r0)
