@@ -100,6 +100,8 @@ parts:
           - file: book/api/auvlib/sixdof/checks
           - file: book/api/auvlib/maneuvers6
           - file: book/api/auvlib/control/autopilot6
+          - file: book/api/auvlib/control/autopilot6_settings
+          - file: book/api/auvlib/control/depth_hold6
           - file: book/api/auvlib/control/path_following_6dof
           - file: book/api/auvlib/derivations/depth
           - file: book/api/auvlib/hardware

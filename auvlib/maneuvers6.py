@@ -2,8 +2,9 @@
 the zig-zag and the dive.
 
 In 6-DOF the depth is not free to drift during a horizontal manoeuvre test: the stern planes hold
-it (the depth loop of :mod:`auvlib.control.autopilot6`, :func:`~auvlib.control.autopilot6.
-depth_hold`), as a real vehicle's depth autopilot does during its turning and zig-zag trials.
+it (the depth loop of :mod:`auvlib.control.autopilot6`, flown alone by
+:func:`auvlib.control.depth_hold6.depth_hold`), as a real vehicle's depth autopilot does during
+its turning and zig-zag trials.
 The rudder and thrust are fixed (turning circle) or switched on heading events (zig-zag), as in
 :mod:`auvlib.maneuvers`. The zig-zag integrates each leg with ``scipy.integrate.solve_ivp`` and a
 terminal heading event, with the same tolerances as the 3-DOF :func:`auvlib.maneuvers.zigzag`, so
@@ -24,7 +25,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from . import validate
-from .control import autopilot6 as ap
+from .control import depth_hold6 as dh
 from .maneuvers import zigzag
 from .models import ActuatorLimits
 from .open_loop import open_loop
@@ -155,8 +156,8 @@ def turning_circle6(
     SimResult
     """
     u0 = _straight_speed(params.X_uu, thrust) if u0 is None else validate.real("u0", u0)
-    loop = ap.depth_hold(params, thrust, rudder, depth)
-    return simulate(loop, ap.hold_initial_state(initial_state(u0, depth)), t_final, **sim_kwargs)
+    loop = dh.depth_hold(params, thrust, rudder, depth)
+    return simulate(loop, dh.hold_initial_state(initial_state(u0, depth)), t_final, **sim_kwargs)
 
 
 def turning_circle3(
@@ -228,7 +229,7 @@ class ZigZag6Result:
     overshoots: np.ndarray
 
     def __getitem__(self, name: str) -> np.ndarray:
-        i = ap.HOLD_STATES.index(name)
+        i = dh.HOLD_STATES.index(name)
         return self.states[:, i]
 
 
@@ -280,11 +281,11 @@ def zigzag6(
     thrust = -params.X_uu if thrust is None else validate.positive("thrust", thrust, "N")
     u0 = _straight_speed(params.X_uu, thrust) if u0 is None else validate.positive("u0", u0)
     n_switches = validate.integer("n_switches", n_switches, 1, 50)
-    loop = ap.depth_hold(params, thrust, rudder, depth)
+    loop = dh.depth_hold(params, thrust, rudder, depth)
     kern = kernels_for(loop.rhs, loop.signals)
-    x = ap.hold_initial_state(initial_state(u0, depth))
+    x = dh.hold_initial_state(initial_state(u0, depth))
     P = np.atleast_2d(loop.params).copy()
-    i_dr = ap.HOLD_LAYOUT.index("command").delta_r
+    i_dr = dh.HOLD_LAYOUT.index("command").delta_r
 
     def f(t, y):
         dX = np.empty((1, y.size))
@@ -317,9 +318,9 @@ def zigzag6(
     states = np.concatenate(xs)
     rud = np.concatenate(rs)
     stern = np.empty(t.size)
-    sig = np.empty(len(ap.HOLD_SIGNALS))
+    sig = np.empty(len(dh.HOLD_SIGNALS))
     Pk = P.copy()
-    j = ap.HOLD_SIGNALS.index("delta_s")
+    j = dh.HOLD_SIGNALS.index("delta_s")
     for k in range(t.size):
         Pk[0, i_dr] = rud[k]
         loop.signals(t[k], states[k], Pk[0], sig)

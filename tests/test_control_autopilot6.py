@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from auvlib.control import autopilot6 as A
+from auvlib.control import depth_hold6 as DH
 from auvlib.sim import SimResult, simulate
 from auvlib.sixdof.open_loop import initial_state as plant_state
 from auvlib.sixdof.vehicles import INFANTE6, REMUS100, REMUS100_CRUISE_THRUST
@@ -103,17 +104,17 @@ def test_initial_state_puts_the_filters_on_the_vehicle():
 
 
 def test_depth_hold_under_fixed_thrust_and_rudder():
-    loop = A.depth_hold(REMUS100, [3.86, 3.86], [0.0, 0.1], depth=15.0)
-    x0 = A.hold_initial_state(plant_state(1.5, 15.0))
+    loop = DH.depth_hold(REMUS100, [3.86, 3.86], [0.0, 0.1], depth=15.0)
+    x0 = DH.hold_initial_state(plant_state(1.5, 15.0))
     res = simulate(loop, x0, 300.0)
-    assert res.batch and res.state_names == A.HOLD_STATES
+    assert res.batch and res.state_names == DH.HOLD_STATES
     assert np.max(np.abs(res["e_z"][:, res.t > 200])) < 0.01
     assert np.all(res["delta_r"][1] == 0.1) and np.all(res["T"] == 3.86)
     assert np.max(np.abs(res["delta_s"])) <= REMUS100.stern_max
     with pytest.raises(ValueError, match=r"shape \(12,\) or \(N, 12\)"):
-        A.hold_initial_state(np.zeros(5))
+        DH.hold_initial_state(np.zeros(5))
     with pytest.raises(TypeError, match="params must be"):
-        A.depth_hold(None, 1.0, 0.0)
+        DH.depth_hold(None, 1.0, 0.0)
 
 
 def test_depth_summary_figures():

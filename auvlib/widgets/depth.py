@@ -61,7 +61,8 @@ class Settings:
     speed : commanded surge speed [m/s]; 0 means the vehicle's cruise speed
     neutral : ballast the vehicle neutrally (B = W) instead of its published buoyancy
     recommended : use the vehicle's recommended gains
-        (:meth:`auvlib.control.autopilot6.AutopilotGains6.for_vehicle`) and ignore the four below
+        (:meth:`auvlib.control.autopilot6_settings.AutopilotGains6.for_vehicle`) and ignore
+        the four below
     Delta : depth guidance length [m], > 0
     k_theta : pitch gain [1/s], > 0
     k_q : pitch-rate gain [1/s], > 0
