@@ -128,6 +128,7 @@ parts:
           - file: book/api/auvlib/navigation/monte_carlo
           - file: book/api/auvlib/viz/navigation
           - file: book/api/auvlib/x3d
+          - file: book/api/auvlib/x3d_frames
           - file: book/api/auvlib/viz/scene3d
           - file: book/api/auvlib/viz/x3d_player
           - file: book/api/auvlib/viz/paths
