@@ -96,6 +96,7 @@ parts:
           - file: book/api/auvlib/sixdof/params
           - file: book/api/auvlib/sixdof/vehicles
           - file: book/api/auvlib/sixdof/model
+          - file: book/api/auvlib/sixdof/energy
           - file: book/api/auvlib/sixdof/open_loop
           - file: book/api/auvlib/sixdof/checks
           - file: book/api/auvlib/maneuvers6

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from auvlib.sixdof import checks
+from auvlib.sixdof import energy as E
 from auvlib.sixdof import model as M
 from auvlib.sixdof.vehicles import INFANTE6, REMUS100
 
@@ -43,7 +44,7 @@ def test_energy_balance_holds_to_round_off(d):
 
 
 def test_energy_balance_fails_for_a_wrong_potential(monkeypatch):
-    monkeypatch.setattr(M, "potential_energy", lambda eta, params: 0.0 * eta[..., 2])
+    monkeypatch.setattr(E, "potential_energy", lambda eta, params: 0.0 * eta[..., 2])
     assert not checks.energy_rate_check(REMUS100, n=500).passed
 
 

@@ -11,6 +11,7 @@ import pytest
 from auvlib.kinematics import J
 from auvlib.sim import simulate
 from auvlib.sixdof import checks, model
+from auvlib.sixdof import energy as E
 from auvlib.sixdof import model as M
 from auvlib.sixdof.open_loop import initial_state, open_loop6
 from auvlib.sixdof.vehicles import INFANTE6, REMUS100
@@ -62,7 +63,7 @@ def test_the_matrices():
         for C in (M.rigid_body_coriolis(nu, d), M.added_mass_coriolis(nu, d)):
             assert np.allclose(C, -C.T)  # skew-symmetric: no work
             assert abs(nu @ C @ nu) < 1e-12
-        assert np.allclose(M.damping_matrix(nu, d) @ nu, M.damping_forces(nu, d))
+        assert np.allclose(M.damping_matrix(nu, d) @ nu, E.damping_forces(nu, d))
 
 
 def test_rigid_body_coriolis_is_the_velocity_part_of_A4_to_A9():
@@ -95,7 +96,7 @@ def test_restoring_forces_are_the_gradient_of_the_potential():
         eta = rng.normal(size=6) * [10, 10, 10, 0.5, 0.5, 2]
         grad = np.array(
             [
-                (M.potential_energy(eta + h * e, d) - M.potential_energy(eta - h * e, d)) / (2 * h)
+                (E.potential_energy(eta + h * e, d) - E.potential_energy(eta - h * e, d)) / (2 * h)
                 for e in np.eye(6)
             ]
         )
@@ -106,14 +107,14 @@ def test_restoring_forces_are_the_gradient_of_the_potential():
 def test_static_attitude_cancels_the_restoring_moments():
     rng = np.random.default_rng(4)
     d = scrambled(INFANTE6, rng).neutral()
-    phi, theta = M.static_attitude(d)
+    phi, theta = E.static_attitude(d)
     g = M.restoring_forces([0, 0, 0, phi, theta, 0.3], d)
     assert np.allclose(g, 0.0, atol=1e-9)
     # a CG aft of the CB (x_g < x_b) trims the nose up
     aft = INFANTE6.neutral().replace(x_g=-0.01)
-    assert M.static_attitude(aft)[1] > 0
+    assert E.static_attitude(aft)[1] > 0
     with pytest.raises(ValueError, match="no restoring moment"):
-        M.static_attitude(INFANTE6.replace(z_b=0.0, B=INFANTE6.W))
+        E.static_attitude(INFANTE6.replace(z_b=0.0, B=INFANTE6.W))
 
 
 def test_locked_inverse():

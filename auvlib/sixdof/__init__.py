@@ -5,6 +5,8 @@
 - :mod:`auvlib.sixdof.vehicles`: REMUS 100 (Prestero 2001) and INFANTE (Tables B.1/B.2);
 - :mod:`auvlib.sixdof.model`: the matrix form (M_RB, C_RB, M_A, C_A, D, g, tau) and the compiled
   right-hand side;
+- :mod:`auvlib.sixdof.energy`: kinetic and potential energy, dissipated power, the static
+  attitude;
 - :mod:`auvlib.sixdof.open_loop`: constant thrust, rudder and stern planes as a closed loop;
 - :mod:`auvlib.sixdof.checks`: the consistency and physics checks (matrix form against kernel,
   the locked model against chapter 3's, the energy balance).
@@ -13,6 +15,6 @@ Controllers that fly the 6-DOF plant live in :mod:`auvlib.control` (depth autopi
 laws on the 6-DOF plant).
 """
 
-from . import checks, model, open_loop, params, vehicles
+from . import checks, energy, model, open_loop, params, vehicles
 
-__all__ = ["params", "vehicles", "model", "open_loop", "checks"]
+__all__ = ["params", "vehicles", "model", "energy", "open_loop", "checks"]

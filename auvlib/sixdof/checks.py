@@ -24,7 +24,7 @@ from .. import validate
 from ..lyapunov import RateCheck, check_rate, loop_field
 from ..open_loop import open_loop
 from ..sim import simulate
-from . import model
+from . import energy, model
 from .open_loop import open_loop6
 from .params import SixDofParams
 
@@ -193,9 +193,9 @@ def planar_equivalence(
 def energy_rate_check(params: SixDofParams, n: int = 20000, seed: int = 0) -> RateCheck:
     """dE/dt along the zero-input 6-DOF flow against -nu^T D(nu) nu, on random states.
 
-    The numerical rate is the central difference of :func:`auvlib.sixdof.model.mechanical_energy`
+    The numerical rate is the central difference of :func:`auvlib.sixdof.energy.mechanical_energy`
     along the compiled vector field (:func:`auvlib.lyapunov.check_rate`); the claim is the
-    matrix form's -:func:`auvlib.sixdof.model.dissipated_power`. Passing means C(nu) does no
+    matrix form's -:func:`auvlib.sixdof.energy.dissipated_power`. Passing means C(nu) does no
     work and g(eta) is the gradient of the potential, for any u.
 
     Parameters
@@ -215,10 +215,10 @@ def energy_rate_check(params: SixDofParams, n: int = 20000, seed: int = 0) -> Ra
     X = random_states(n, seed, u_range=(-2.0, 2.0))
 
     def E(t, X):
-        return model.mechanical_energy(X, params)
+        return energy.mechanical_energy(X, params)
 
     def W(t, X):
-        return -model.dissipated_power(X[:, model.NU], params)
+        return -energy.dissipated_power(X[:, model.NU], params)
 
     return check_rate(E, W, loop_field(loop), X, rtol=1e-5)
 
@@ -246,7 +246,7 @@ def dissipation_sample(params: SixDofParams, n: int = 100000, seed: int = 0, u_r
         (min power [W], fraction >= 0, the velocity of the minimum (6,)).
     """
     nu = random_states(n, seed, u_range)[:, model.NU]
-    P = model.dissipated_power(nu, params)
+    P = energy.dissipated_power(nu, params)
     i = int(np.argmin(P))
     return float(P[i]), float(np.mean(P >= 0.0)), nu[i]
 
@@ -313,7 +313,7 @@ def energy_along_runs(
         open_loop6(0.0, 0.0, 0.0, d), X0, t_final, sample_dt=0.05, rtol=rtol, atol=rtol * 1e-2
     )
     S = res.states if res.batch else res.states[None]
-    E = model.mechanical_energy(S, d)
+    E = energy.mechanical_energy(S, d)
     u = S[..., 6]
     rise = np.diff(E, axis=1) / np.abs(E[:, :1])
     fwd = (u[:, 1:] >= 0.0) & (u[:, :-1] >= 0.0)
