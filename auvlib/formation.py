@@ -102,8 +102,8 @@ def offset_vector(d, theta_delta):
     theta_delta : float or array_like
         Desired angle of (4.9) [rad] (pi = behind, -pi/2 = abeam to starboard).
     """
-    d = np.asarray(d, dtype=float)
-    th = np.asarray(theta_delta, dtype=float)
+    d = validate.array("d", d, lo=0.0, unit="m")
+    th = validate.array("theta_delta", theta_delta, unit="rad")
     return d * np.cos(th), -d * np.sin(th)
 
 
@@ -115,8 +115,8 @@ def offset_polar(a, b):
     a, b : float or array_like
         Offset of the desired point in the leader's body axes [m]: a forward, b to starboard.
     """
-    a = np.asarray(a, dtype=float)
-    b = np.asarray(b, dtype=float)
+    a = validate.array("a", a, unit="m")
+    b = validate.array("b", b, unit="m")
     return np.hypot(a, b), np.arctan2(-b, a)
 
 

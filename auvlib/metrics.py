@@ -63,13 +63,14 @@ def distance_to_path(path, x, y, s_guess=None) -> np.ndarray:
     path : Path
         An :mod:`auvlib.paths` path.
     x, y : array_like
-        Positions in the inertial frame [m], equal shapes.
+        Positions in the inertial frame [m], equal shapes, within +-1e15 m.
     s_guess : array_like or None
         Arc lengths [m] near which to search locally as well (same shape as ``x``), e.g. the
         virtual target's ``res["s"]``; None: the global search only.
     """
-    x = validate.array("x", x, unit="m")
-    y = validate.array("y", y, unit="m")
+    # 1e15 m is far beyond any ocean, and keeps hypot from overflowing
+    x = validate.array("x", x, lo=-1e15, hi=1e15, unit="m")
+    y = validate.array("y", y, lo=-1e15, hi=1e15, unit="m")
     s = path.project(x, y)
     px, py = path.position(s)
     d = np.hypot(x - px, y - py)

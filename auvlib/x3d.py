@@ -320,9 +320,24 @@ def hull_mesh(
 # --------------------------------------------------------------------------------------------
 # Keys: subsample a track for the interpolators
 # --------------------------------------------------------------------------------------------
-def _rotation_angle(q1: np.ndarray, q2: np.ndarray) -> float:
-    """Angle [rad] of the rotation taking unit quaternion q1 to q2 (shortest way)."""
-    return 2.0 * math.acos(min(1.0, abs(float(np.dot(q1, q2)))))
+def _quaternions(track: Track) -> np.ndarray:
+    """(n, 4) unit quaternions (w, x, y, z) of the track's attitudes, J1(phi, theta, psi) of
+    (A.1) as q_z(psi) q_y(theta) q_x(phi); vectorised (the rotation between two is the angle
+    2 acos(abs(q1 . q2)), whatever their signs)."""
+    zero = np.zeros_like(track.t)
+    h = 0.5 * np.asarray(track.phi if track.phi is not None else zero, dtype=float)
+    g = 0.5 * np.asarray(track.theta if track.theta is not None else zero, dtype=float)
+    f = 0.5 * np.asarray(track.psi, dtype=float)
+    cp, sp, ct, st, cs, ss = np.cos(h), np.sin(h), np.cos(g), np.sin(g), np.cos(f), np.sin(f)
+    return np.stack(
+        (
+            cp * ct * cs + sp * st * ss,
+            sp * ct * cs - cp * st * ss,
+            cp * st * cs + sp * ct * ss,
+            cp * ct * ss - sp * st * cs,
+        ),
+        axis=1,
+    )
 
 
 def key_indices(track: Track, max_keys: int = 500, max_turn: float = 0.25) -> np.ndarray:
@@ -348,13 +363,11 @@ def key_indices(track: Track, max_keys: int = 500, max_turn: float = 0.25) -> np
         if two consecutive *samples* already differ by more than pi/2 in attitude: the result
         is sampled too coarsely to be animated unambiguously (re-run with a smaller sample_dt).
     """
-    if not (isinstance(max_keys, int) and 2 <= max_keys <= 1_000_000):
-        raise ValueError(f"max_keys must be an integer in [2, 1000000], got {max_keys!r}")
-    if not (math.isfinite(max_turn) and 0 < max_turn <= math.pi / 2):
-        raise ValueError(f"max_turn must be in (0, pi/2] rad, got {max_turn!r}")
-    q = np.array([matrix_to_quaternion(R) for R in track.rotations()])
+    max_keys = validate.integer("max_keys", max_keys, 2, 1_000_000)
+    max_turn = validate.real("max_turn", max_turn, 0.0, math.pi / 2, lo_open=True, unit="rad")
+    q = _quaternions(track)
     n = len(q)
-    step = np.array([_rotation_angle(q[i], q[i + 1]) for i in range(n - 1)])
+    step = 2.0 * np.arccos(np.minimum(1.0, np.abs(np.einsum("ij,ij->i", q[:-1], q[1:]))))
     if np.any(step > math.pi / 2):
         i = int(np.argmax(step))
         raise ValueError(
@@ -364,10 +377,18 @@ def key_indices(track: Track, max_keys: int = 500, max_turn: float = 0.25) -> np
     stride = max(1, math.ceil((n - 1) / (max_keys - 1)))
     uniform = np.zeros(n, dtype=bool)
     uniform[::stride] = True
+    # The greedy pass depends on the last key kept, so it stays a loop; on plain floats it
+    # costs about a microsecond per sample (numpy calls per sample cost ten times that).
+    cos_half = math.cos(max_turn / 2.0)
+    rows = q.tolist()
     keep = [0]
+    last = rows[0]
     for i in range(1, n - 1):
-        if uniform[i] or _rotation_angle(q[keep[-1]], q[i + 1]) > max_turn:
+        nxt = rows[i + 1]
+        dot = abs(last[0] * nxt[0] + last[1] * nxt[1] + last[2] * nxt[2] + last[3] * nxt[3])
+        if uniform[i] or dot < cos_half:
             keep.append(i)
+            last = rows[i]
     keep.append(n - 1)
     return np.array(keep)
 
@@ -459,7 +480,15 @@ def scene(
     if not colors or any(len(c) != 3 or not all(0.0 <= v <= 1.0 for v in c) for c in colors):
         raise ValueError("colors must be a non-empty list of RGB triples in [0, 1]")
 
-    verts, faces = hull_mesh(hull, *mesh_resolution, length=length)
+    try:
+        n_sec, n_phi = mesh_resolution
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"mesh_resolution must be a pair (n_per_section, n_phi), got {mesh_resolution!r}"
+        ) from None
+    n_sec = validate.integer("mesh_resolution[0] (n_per_section)", n_sec, 2, 200)
+    n_phi = validate.integer("mesh_resolution[1] (n_phi)", n_phi, 3, 360)
+    verts, faces = hull_mesh(hull, n_sec, n_phi, length=length)
     k = hull_scale(hull, length)
     radius = 0.5 * hull.d * k
     hull_len = hull.length * k

@@ -72,6 +72,7 @@ from .guidance import (
 
 __all__ = [
     "VARIANTS",
+    "MIN_TUNED_SPEED",
     "LOSGains",
     "nomoto",
     "LENGTH",
@@ -160,6 +161,10 @@ def nomoto(params: VehicleParams = INFANTE, u: float = 1.0) -> tuple:
 LENGTH = 4.215
 
 
+#: The slowest desired speed the tuning rule accepts [m/s].
+MIN_TUNED_SPEED = 0.05
+
+
 def tune(
     params: VehicleParams = INFANTE,
     u_d: float = 1.0,
@@ -174,7 +179,7 @@ def tune(
     params : VehicleParams
         The vehicle the law believes.
     u_d : float
-        Desired surge speed [m/s], > 0.
+        Desired surge speed [m/s], in [:data:`MIN_TUNED_SPEED`, 10].
     omega_n : float
         Natural frequency of the heading loop on the Nomoto model [rad/s], > 0.
     omega_u : float
@@ -188,7 +193,9 @@ def tune(
         ``K_p`` [-], ``K_d`` [s], ``K_i`` [1/s], ``K_pu`` [1/s], ``K_iu`` [1/s^2], ``Delta``
         [m], ``sigma`` [-], ``gamma_a`` [1/(m s)]: keywords of :class:`LOSGains`.
     """
-    u_d = validate.positive("u_d", u_d, "m/s", hi=10.0)
+    # below 5 cm/s the Nomoto gains (~1/u_d^2) make the autopilot's gains meaningless, and
+    # below ~1e-150 m/s they overflow
+    u_d = validate.real("u_d", u_d, MIN_TUNED_SPEED, 10.0, unit="m/s")
     omega_n = validate.positive("omega_n", omega_n, "rad/s", hi=10.0)
     omega_u = validate.positive("omega_u", omega_u, "rad/s", hi=10.0)
     length = validate.positive("length", length, "m", hi=1e3)

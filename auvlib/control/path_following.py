@@ -128,7 +128,8 @@ def default_gains(law: str, u_d: float = 1.0):
         A name of :data:`LAWS`.
     u_d : float
         Desired surge speed [m/s]; the LOS family is tuned for it by
-        :func:`auvlib.control.los_law.tune` (the others take it as their ``u_d``).
+        :func:`auvlib.control.los_law.tune` (the others take it as their ``u_d``;
+        corrected-current also bounds its current estimate by V_max = min(0.5, u_d / 2) m/s).
 
     Returns
     -------
@@ -139,6 +140,10 @@ def default_gains(law: str, u_d: float = 1.0):
         if u_d == 1.0:
             return LOSGains(variant=law)
         return LOSGains(variant=law, u_d=u_d, **los_law.tune(u_d=u_d))
+    if law == "corrected-current":
+        # the estimate's projection radius must stay below u_d: 0.5 m/s at 1 m/s, scaled below
+        u_d = validate.real("u_d", u_d, 0.01, 10.0, unit="m/s")
+        return GAINS[law](u_d=u_d, V_max=min(0.5, 0.5 * u_d))
     return GAINS[law](u_d=u_d)
 
 

@@ -301,6 +301,8 @@ class SensorCatalog:
         """
         choice("kind", kind, KINDS)
         table = getattr(self, kind)
+        if not isinstance(name, str):
+            raise TypeError(f"{kind} must be a catalogue name (str), got {name!r}")
         if name not in table:
             raise ValueError(f"{kind} must be one of {', '.join(map(repr, table))}, got {name!r}")
         return table[name]

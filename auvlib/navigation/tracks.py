@@ -27,9 +27,12 @@ import numpy as np
 
 from ..validate import choice, positive, real
 
-__all__ = ["TRACKS", "Track", "make_track", "depth_profile"]
+__all__ = ["TRACKS", "MAX_TRACK_SAMPLES", "Track", "make_track", "depth_profile"]
 
 TRACKS = ("straight", "lawnmower", "circle")
+#: Most samples a track may have (t_final x rate_Hz): 4 h at 100 Hz is 1.44 million; the cap
+#: keeps its ten arrays under half a gigabyte.
+MAX_TRACK_SAMPLES = 5_000_000
 
 
 @dataclass(frozen=True)
@@ -141,9 +144,10 @@ def make_track(
     t_final : float
         Duration [s], in (0, 1e6].
     rate_Hz : float
-        Navigation (IMU) rate [Hz], in (0, 1000].
+        Navigation (IMU) rate [Hz], in (0, 1000]; t_final x rate_Hz at most
+        :data:`MAX_TRACK_SAMPLES`.
     speed : float
-        Surge speed u [m/s], in (0, 5] (default 1 m/s, the workbench's u_d).
+        Surge speed u [m/s], in [0.01, 5] (default 1 m/s, the workbench's u_d).
     gps_interval_s : float or None
         Time between surfacings [s] (see :func:`depth_profile`); None surfaces only at the start.
     survey_depth : float
@@ -151,11 +155,11 @@ def make_track(
     seabed_depth : float
         Depth of the flat sea floor [m], in (survey_depth, 11000].
     leg_length : float
-        Lawnmower leg length [m], in (0, 1e5].
+        Lawnmower leg length [m], in [1, 1e5].
     line_spacing : float
-        Lawnmower line spacing [m], in (0, 1e4].
+        Lawnmower line spacing [m], in [1, 1e4].
     radius : float
-        Circle radius [m], in (0, 1e5].
+        Circle radius [m], in [1, 1e5].
     vertical_speed : float
         Ascent/descent rate [m/s], in (0, 5].
     dwell_s : float
@@ -168,22 +172,35 @@ def make_track(
     choice("kind", kind, TRACKS)
     t_final = positive("t_final", t_final, "s", hi=1e6)
     rate = positive("rate_Hz", rate_Hz, "Hz", hi=1000.0)
-    u0 = positive("speed", speed, "m/s", hi=5.0)
+    u0 = real("speed", speed, 0.01, 5.0, unit="m/s")
     zs = real("survey_depth", survey_depth, 0.0, 6000.0, unit="m")
-    seabed = real("seabed_depth", seabed_depth, zs, 11000.0, lo_open=True, unit="m")
+    # the floor must lie below the survey depth; the message names both
+    seabed = real(
+        f"seabed_depth (below survey_depth = {zs:g} m)",
+        seabed_depth,
+        zs,
+        11000.0,
+        lo_open=True,
+        unit="m",
+    )
     dt = 1.0 / rate
     K = int(round(t_final * rate)) + 1
+    if K > MAX_TRACK_SAMPLES:
+        raise ValueError(
+            f"t_final x rate_Hz must be at most {MAX_TRACK_SAMPLES} samples, got {K} "
+            f"({t_final:g} s at {rate:g} Hz): lower rate_Hz or t_final"
+        )
     t = np.arange(K) * dt
     u = np.full(K, u0)
     v = np.zeros(K)
     if kind == "straight":
         r = np.zeros(K)
     elif kind == "circle":
-        R = positive("radius", radius, "m", hi=1e5)
+        R = real("radius", radius, 1.0, 1e5, unit="m")
         r = np.full(K, u0 / R)
     else:
-        L = positive("leg_length", leg_length, "m", hi=1e5)
-        s = positive("line_spacing", line_spacing, "m", hi=1e4)
+        L = real("leg_length", leg_length, 1.0, 1e5, unit="m")
+        s = real("line_spacing", line_spacing, 1.0, 1e4, unit="m")
         t_leg, t_turn = L / u0, math.pi * (s / 2.0) / u0
         period = 2.0 * (t_leg + t_turn)
         tau = np.mod(t, period)
