@@ -481,7 +481,10 @@ def run_campaign(
     else:
         from distributed import as_completed
 
+        from .cluster import abandon
+
         client = connect(scheduler, workers=workers)
+        futures = {}
         try:
             workers = max(1, len(client.scheduler_info().get("workers", {})))
             futures = {
@@ -490,6 +493,10 @@ def run_campaign(
             for fut in as_completed(futures):
                 rows += fut.result()
                 bar.update(futures[fut])
+        except BaseException:
+            # Ctrl-C or a failed run: a graceful close would wait seconds for the busy workers
+            abandon(client, list(futures), local=scheduler == "local")
+            raise
         finally:
             cluster = client.cluster if scheduler == "local" else None
             client.close()

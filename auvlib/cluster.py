@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from . import validate
 
-__all__ = ["probe", "connect"]
+__all__ = ["probe", "connect", "abandon"]
 
 
 def probe(scheduler: str, timeout: float = 6.0) -> None:
@@ -103,3 +103,36 @@ def connect(scheduler: str, timeout: float = 6.0, workers: int | None = None):
         raise ConnectionError(
             f"scheduler {scheduler!r} could not be reached within {timeout:g} s ({exc})"
         ) from None
+
+
+def abandon(client, futures, local: bool) -> None:
+    """Stop a campaign at once: cancel its tasks and, on an embedded LocalCluster, terminate the
+    worker processes (a graceful close waits for their running tasks to finish: seconds).
+
+    Parameters
+    ----------
+    client : distributed.Client
+        The campaign's client.
+    futures : list
+        Its submitted tasks (cancelled, so that a real cluster stops computing them).
+    local : bool
+        Whether ``client`` runs an embedded LocalCluster of :func:`connect` (its workers are
+        terminated; a real cluster's workers are left running).
+    """
+    import logging
+
+    # the closing connections would otherwise log CommClosedError tracebacks
+    logging.getLogger("distributed").setLevel(logging.CRITICAL)
+    try:
+        client.cancel(futures, force=True)
+    except Exception:  # noqa: BLE001 - already closing; nothing more to cancel
+        pass
+    if not local:
+        return
+    for nanny in list(getattr(client.cluster, "workers", {}).values()):
+        proc = getattr(getattr(nanny, "process", None), "process", None)
+        if proc is not None:
+            try:
+                proc.terminate()
+            except Exception:  # noqa: BLE001 - the process has already gone
+                pass

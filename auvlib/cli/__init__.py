@@ -97,6 +97,8 @@ def main(argv=None) -> int:
     except MemoryError:
         _fail(prog, 1, "out of memory: " + _extremes(args, "shorten the run or the inputs"))
     except KeyboardInterrupt as exc:
+        if argv is None:  # the real command line: leave now (see _leave_at_once)
+            _leave_at_once(prog, str(exc) or "interrupted (Ctrl-C)")
         _fail(prog, 130, str(exc) or "interrupted (Ctrl-C)", label="")
     except SystemError as exc:  # numba's dispatcher, hit by a Ctrl-C while returning
         if _interrupted(exc):
@@ -128,6 +130,21 @@ def _fail(prog: str, status: int, message: str, label: str = "error: "):
     sys.stderr.write(f"{prog}: {label}{line}\n")
     sys.stderr.flush()
     raise SystemExit(status)
+
+
+def _leave_at_once(prog: str, message: str):
+    """Ctrl-C on the command line: the line, the flushed output, and exit 130 at once.
+
+    Why os._exit: the interpreter's ordinary shutdown joins Dask's and numba's threads and runs
+    their exit hooks, which costs most of a second after a campaign; nothing is left to save
+    after an interrupt (results are written only when a command completes)."""
+    try:
+        sys.stdout.flush()
+    except (OSError, ValueError):  # closed or broken: nothing more to say there
+        pass
+    sys.stderr.write(f"{prog}: {' '.join(message.split())}\n")
+    sys.stderr.flush()
+    os._exit(130)
 
 
 def _unexpected(prog: str, exc: BaseException):
