@@ -12,6 +12,7 @@ parts:
   - caption: 3. Path following
     chapters:
       - file: notebooks/03_path_following
+      - file: notebooks/03c_proof_closure
       - file: notebooks/03b_robustness
       - file: notebooks/03_exercises
   - caption: 4. Formation control
@@ -73,6 +74,7 @@ parts:
           - file: book/api/auvlib/control/los_law
           - file: book/api/auvlib/derivations
           - file: book/api/auvlib/derivations/path_following
+          - file: book/api/auvlib/derivations/proof_closure
           - file: book/api/auvlib/derivations/current
           - file: book/api/auvlib/metrics
           - file: book/api/auvlib/roa

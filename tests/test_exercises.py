@@ -110,7 +110,7 @@ def test_exercise_notebook_layout(chapter):
 def test_registry_covers_the_four_chapters_in_order():
     assert list(ex.EXERCISES) == [
         *(f"A.{i}" for i in range(1, 7)),
-        *(f"3.{i}" for i in range(1, 5)),
+        *(f"3.{i}" for i in range(1, 8)),
         *(f"4.{i}" for i in range(1, 5)),
         *(f"H.{i}" for i in range(1, 5)),
     ]
@@ -240,6 +240,33 @@ WRONG = {
         (0.1121, "linearised estimate"),
         (0.3, "set v_dot = r_dot = 0"),
     ],
+    "3.5": [
+        (lambda pb, phi, bu, k: (k * pb - phi) / bu, "flipped sign"),
+        (lambda pb, phi, bu, k: -k * pb / bu, "missing term"),
+        (lambda pb, phi, bu, k: (-k * pb + phi) / bu, "sign of phi_1"),
+        (lambda pb, phi, bu, k: -k * pb - phi, "wrong coefficient"),
+        (lambda pb, phi, bu, k: (-k * pb - phi) * bu, "not multiplied"),
+        (lambda pb, phi, bu, k: -pb, "choose r_0"),
+    ],
+    "3.6": [
+        (lambda z1, z2, fr, b, rcd, bu, kr: (-kr * z2 - fr + rcd) / b, "missing term: step 1"),
+        (lambda z1, z2, fr, b, rcd, bu, kr: (-kr * z2 - fr + rcd + bu * z1) / b, "flipped sign of"),
+        (lambda z1, z2, fr, b, rcd, bu, kr: (kr * z2 - fr + rcd - bu * z1) / b, "flipped sign:"),
+        (lambda z1, z2, fr, b, rcd, bu, kr: (-kr * z2 - fr - bu * z1) / b, "r_c_dot"),
+        (lambda z1, z2, fr, b, rcd, bu, kr: -kr * z2 - fr + rcd - bu * z1, "wrong coefficient"),
+        (lambda z1, z2, fr, b, rcd, bu, kr: (-kr * z2 - fr + rcd - bu * z1) * b, "do not multiply"),
+        (lambda z1, z2, fr, b, rcd, bu, kr: 0.0, "z2_dot = -K_r z2"),
+    ],
+    "3.7": [
+        (lambda z1, z2, kp, kr, bu, c: -kp * z1**2 - kr * z2**2, "only at gamma = 0"),
+        (lambda z1, z2, kp, kr, bu, c: -kp * z1**2 - kr * z2**2 + z1 * c, "flipped sign"),
+        (lambda z1, z2, kp, kr, bu, c: 2 * (-kp * z1**2 - kr * z2**2 - z1 * c), "factor 2"),
+        (
+            lambda z1, z2, kp, kr, bu, c: -kp * z1**2 - kr * z2**2 - z1 * c + 2 * bu * z1 * z2,
+            "beta_u terms cancel",
+        ),
+        (lambda z1, z2, kp, kr, bu, c: -kp * z1**2, "expand dV4/dt"),
+    ],
     "4.1": [
         (
             lambda x, y, psi, d, th: (x + d * np.cos(th - psi), y + d * np.sin(th - psi)),
@@ -365,6 +392,36 @@ def test_number_answers_accept_numpy_scalars_and_tolerances():
     assert not ex.check_steady_speed(ref * 1.01, verbose=False).passed
     assert ex.check_triangle_angles(np.array(_TRI) + 2 * np.pi, verbose=False).passed  # mod 2 pi
     assert ex.check_turning_radius(_RADIUS6 * 1.009, verbose=False).passed  # 1 % accepted
+
+
+@pytest.mark.parametrize(
+    "ex_id, answer",
+    [
+        ("3.5", lambda pb, phi, bu, k: -(k * pb + phi) / bu),
+        ("3.6", lambda z1, z2, fr, b, rcd, bu, kr: -(kr * z2 + fr - rcd + bu * z1) / b),
+        ("3.7", lambda z1, z2, kp, kr, bu, c: -(kp * z1 + c) * z1 - kr * z2 * z2),
+    ],
+)
+def test_backstepping_checkers_accept_equivalent_forms(ex_id, answer):
+    # the check differentiates V along the field (auvlib.lyapunov), not a formula match
+    assert ex.EXERCISES[ex_id].check(answer, verbose=False).passed
+
+
+def test_backstepping_checkers_use_the_rate_along_the_field(monkeypatch):
+    from auvlib import lyapunov
+
+    calls = []
+    real = lyapunov.check_rate
+
+    def spy(*a, **k):
+        calls.append(1)
+        return real(*a, **k)
+
+    monkeypatch.setattr(lyapunov, "check_rate", spy)
+    assert ex.check_virtual_yaw_rate(lambda pb, phi, bu, k: (-k * pb - phi) / bu, verbose=False)
+    rep = ex.check_v4_rate(lambda z1, z2, kp, kr, bu, c: -kp * z1**2 - kr * z2**2, verbose=False)
+    assert not rep.passed and len(calls) == 2
+    assert f"on {ex.chapter3.N_BACKSTEP} states" in rep.message
 
 
 def test_core_module_imports_no_plotting_or_widgets():

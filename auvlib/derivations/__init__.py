@@ -14,8 +14,8 @@ from dataclasses import dataclass
 from .._lazy import lazy_submodules
 from ..lyapunov import LyapunovStep, RateCheck, verify
 
-__all__ = ["OutcomeChanged", "StepReport", "check", "path_following", "formation"]
-_SUBMODULES = ("path_following", "formation")
+__all__ = ["OutcomeChanged", "StepReport", "check", "path_following", "proof_closure", "formation"]
+_SUBMODULES = ("path_following", "proof_closure", "formation")
 
 
 class OutcomeChanged(AssertionError):

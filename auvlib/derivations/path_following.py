@@ -74,8 +74,10 @@ def derivation_steps(path=None, params: VehicleParams = INFANTE) -> dict:
       law whose T is (3.30). Fails as printed, passes with errata 6's F5, F6.
     - "V4 printed (3.35)": V4 = (r_e^2 + u_e^2 + psi_bar^2)/2 with the printed law's r_e.
       Fails.
-    - "V2 corrected", "V3 corrected", "V4 corrected": the corrected law (rudder limit on).
-      Pass; V4's claim -K_psi z1_bar^2 - K_r z2_bar^2 <= 0 holds with the limits active.
+    - "V2 corrected", "V3 corrected", "V4 corrected": the corrected law (rudder limit on,
+      gamma = 0). Pass; V4's claim -K_psi z1_bar^2 - K_r z2_bar^2 - z1_bar cross is exact for
+      every gamma, and <= 0 at gamma = 0, where cross = 0, with the limits active (the
+      convergence of x_e, y_e: :mod:`auvlib.derivations.proof_closure`).
 
     Parameters
     ----------
@@ -232,7 +234,12 @@ def derivation_steps(path=None, params: VehicleParams = INFANTE) -> dict:
         return 0.5 * (g["z1_bar"] ** 2 + g["z2_bar"] ** 2)
 
     def w_v4_corr(g):
-        return -g["K_psi"] * g["z1_bar"] ** 2 - g["K_r"] * g["z2_bar"] ** 2
+        # exact for every gamma: the cross term -z1_bar cross vanishes only at gamma = 0
+        # (the default, where the claimed sign <= 0 holds); auvlib.derivations.proof_closure
+        # checks both cases and derives the compensation states step by step
+        return (
+            -g["K_psi"] * g["z1_bar"] ** 2 - g["K_r"] * g["z2_bar"] ** 2 - g["z1_bar"] * g["cross"]
+        )
 
     L = loops
     S = LyapunovStep
@@ -429,7 +436,7 @@ def derivation_steps(path=None, params: VehicleParams = INFANTE) -> dict:
             sign="nonpositive",
             mask=away_from_wrap,
             t=0.0,
-            note="command-filtered backstepping: exact with the rudder limit on",
+            note="command-filtered backstepping, gamma = 0: exact with the rudder limit on",
             expect_pass=True,
         ),
     ]

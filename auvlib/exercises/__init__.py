@@ -39,8 +39,11 @@ from .chapter3 import (
     SteadyTurn,
     check_beta_zero_crossing,
     check_error_rates,
+    check_rudder_command,
     check_steady_turn_rudder,
+    check_v4_rate,
     check_virtual_target_rate,
+    check_virtual_yaw_rate,
     steady_turn,
 )
 from .chapter4 import (
@@ -99,6 +102,9 @@ __all__ = [
     "SteadyTurn",
     "steady_turn",
     "check_steady_turn_rudder",
+    "check_virtual_yaw_rate",
+    "check_rudder_command",
+    "check_v4_rate",
     "check_desired_point",
     "check_triangle_angles",
     "check_follower_speed",

@@ -28,6 +28,10 @@ __all__ = [
     "SteadyTurn",
     "steady_turn",
     "check_steady_turn_rudder",
+    "N_BACKSTEP",
+    "check_virtual_yaw_rate",
+    "check_rudder_command",
+    "check_v4_rate",
 ]
 
 
@@ -340,3 +344,283 @@ def check_steady_turn_rudder(delta_r):
             "delta_r as a function of v, then (3.3) is one equation for v."
         )
     raise Fail(f"{x:.6g} rad does not hold the 50 m circle", hint)
+
+
+# --------------------------------------------------------------------------------------------
+# Backstepping steps of the corrected law (notebooks/03c_proof_closure): the student writes a
+# virtual control or a dV/dt; the checker differentiates V along the resulting vector field
+# with auvlib.lyapunov.check_rate on seeded states, then names the typical mistake.
+# --------------------------------------------------------------------------------------------
+
+_B_LO, _B_HI = INFANTE.N_uudr * 2.0**2 / INFANTE.I_r, INFANTE.N_uudr * 0.5**2 / INFANTE.I_r
+#: Number of sampled states of each backstepping check.
+N_BACKSTEP = 200
+
+
+def _student_column(func, X, what: str, unit: str) -> np.ndarray:
+    """The student's function on every row of X (floats in, one number out), or Fail."""
+    out = np.empty(X.shape[0])
+    for i, row in enumerate(X):
+        args = tuple(float(a) for a in row)
+        out[i] = as_number(call(func, args, fmt_args(args)), what, unit)
+    return out
+
+
+def _rate_check(V, W, f, X):
+    """auvlib.lyapunov.check_rate with the checkers' settings (imported here: the exercise
+    package must stay importable without compiling the library's kernels)."""
+    from ..lyapunov import check_rate
+
+    return check_rate(lambda t, Y: V(Y), lambda t, Y: W(Y), f, X, sign="any", rtol=1e-6)
+
+
+def _diagnose(got, mistakes, hint_else):
+    """The hint of the first typical mistake that got reproduces on every state."""
+    for wrong, hint in mistakes:
+        if close(got, wrong, 1e-9, 1e-12):
+            return hint
+    return hint_else
+
+
+# psi_bar [rad], phi_1 [rad/s], beta_u [-], K_psi [1/s]
+_R0_CASES = samples(N_BACKSTEP, 35, [(-1.0, 1.0), (-0.05, 0.05), (0.46, 1.0), (0.05, 1.0)])
+
+
+@exercise("3.5", "Backstepping step 1: the virtual yaw rate r_0", "3", "function")
+def check_virtual_yaw_rate(r_0):
+    """Exercise 3.5: ``r_0(psi_bar, phi_1, beta_u, K_psi)`` returns the desired yaw rate
+    [rad/s] such that, with psi_bar_dot = beta_u r + phi_1 and r = r_0, V2 = psi_bar^2 / 2 has
+    dV2/dt = -K_psi psi_bar^2 (the corrected (3.22)-(3.23) at gamma = 0).
+
+    The checker evaluates the student's r_0 on seeded states and compares the rate of V2 along
+    the resulting field with the claim (:func:`auvlib.lyapunov.check_rate`).
+
+    Parameters
+    ----------
+    r_0 : callable
+        The student's function of psi_bar [rad], phi_1 [rad/s] (the terms of psi_bar_dot
+        without r), beta_u (the coefficient of r, > 0) and K_psi [1/s], returning r_0 [rad/s].
+    """
+    X = _R0_CASES
+    got = _student_column(r_0, X, "your r_0", "rad/s")
+
+    def f(t, Y):
+        dY = np.zeros_like(Y)
+        dY[:, 0] = Y[:, 2] * got + Y[:, 1]
+        return dY
+
+    rep = _rate_check(lambda Y: 0.5 * Y[:, 0] ** 2, lambda Y: -Y[:, 3] * Y[:, 0] ** 2, f, X)
+    if rep.passed:
+        return f"dV2/dt = -K_psi psi_bar^2 holds on {rep.n} sampled states."
+    pb, phi, bu, K = X.T
+    mistakes = [
+        (
+            (K * pb - phi) / bu,
+            "flipped sign: with +K_psi psi_bar the term K_psi psi_bar^2 makes V2 grow; the "
+            "virtual control must push psi_bar towards zero.",
+        ),
+        (
+            -K * pb / bu,
+            "missing term: r_0 must also cancel phi_1, the part of psi_bar_dot that does not "
+            "depend on r, or dV2/dt keeps psi_bar phi_1, which has no sign.",
+        ),
+        (
+            (-K * pb + phi) / bu,
+            "check the sign of phi_1: beta_u r_0 + phi_1 must equal -K_psi psi_bar.",
+        ),
+        (
+            -K * pb - phi,
+            "wrong coefficient: r enters psi_bar_dot multiplied by beta_u, so divide by beta_u.",
+        ),
+        (
+            (-K * pb - phi) * bu,
+            "wrong coefficient: r enters multiplied by beta_u, so r_0 is divided by beta_u, "
+            "not multiplied.",
+        ),
+    ]
+    k = rep.worst
+    hint = _diagnose(
+        got,
+        mistakes,
+        "choose r_0 so that beta_u r_0 + phi_1 = -K_psi psi_bar, then dV2/dt = psi_bar "
+        "psi_bar_dot is -K_psi psi_bar^2.",
+    )
+    raise Fail(
+        f"with (psi_bar, phi_1, beta_u, K_psi) = {fmt_args(X[k])} your r_0 = {got[k]:.6g} rad/s "
+        f"gives dV2/dt = {rep.numeric[k]:.6g}, not -K_psi psi_bar^2 = {rep.claimed[k]:.6g} "
+        f"(max relative error {rep.max_rel_error:.2g} on {rep.n} states)",
+        hint,
+    )
+
+
+# z1_bar [rad], z2 [rad/s], f_r [rad/s^2], b [1/s^2], r_c_dot [rad/s^2], beta_u, K_psi, K_r
+_RUDDER_CASES = samples(
+    N_BACKSTEP,
+    36,
+    [
+        (-1.0, 1.0),
+        (-0.1, 0.1),
+        (-0.01, 0.01),
+        (_B_LO, _B_HI),
+        (-0.02, 0.02),
+        (0.46, 1.0),
+        (0.05, 1.0),
+        (0.05, 1.0),
+    ],
+)
+
+
+@exercise("3.6", "Backstepping step 2: the rudder command", "3", "function")
+def check_rudder_command(delta_r0):
+    """Exercise 3.6: ``delta_r0(z1, z2, f_r, b, r_c_dot, beta_u, K_r)`` returns the rudder
+    [rad] such that, with z1_dot = -K_psi z1 + beta_u z2 (step 1 done) and
+    z2_dot = f_r + b delta_r - r_c_dot (z2 = r - r_c, (3.32) with the filtered command),
+    V = (z1^2 + z2^2)/2 has dV/dt = -K_psi z1^2 - K_r z2^2 (the corrected (3.36), without
+    saturation).
+
+    The checker evaluates the student's rudder on seeded states and compares the rate of V
+    along the resulting field with the claim (:func:`auvlib.lyapunov.check_rate`).
+
+    Parameters
+    ----------
+    delta_r0 : callable
+        The student's function of z1 [rad], z2 [rad/s], f_r [rad/s^2] (r_dot without the
+        rudder), b = N_uudr u^2 / (I_z - N_rdot) [1/s^2] (< 0 for INFANTE), r_c_dot
+        [rad/s^2], beta_u and K_r [1/s], returning delta_r0 [rad].
+    """
+    X = _RUDDER_CASES
+    z1, z2, fr, b, rcd, bu, Kpsi, Kr = X.T
+    # the student's function does not take K_psi: it is the first step's gain
+    got = _student_column(delta_r0, X[:, [0, 1, 2, 3, 4, 5, 7]], "your delta_r0", "rad")
+
+    def f(t, Y):
+        dY = np.zeros_like(Y)
+        dY[:, 0] = -Y[:, 6] * Y[:, 0] + Y[:, 5] * Y[:, 1]
+        dY[:, 1] = Y[:, 2] + Y[:, 3] * got - Y[:, 4]
+        return dY
+
+    rep = _rate_check(
+        lambda Y: 0.5 * (Y[:, 0] ** 2 + Y[:, 1] ** 2),
+        lambda Y: -Y[:, 6] * Y[:, 0] ** 2 - Y[:, 7] * Y[:, 1] ** 2,
+        f,
+        X,
+    )
+    if rep.passed:
+        return f"dV/dt = -K_psi z1^2 - K_r z2^2 holds on {rep.n} sampled states."
+    mistakes = [
+        (
+            (-Kr * z2 - fr + rcd) / b,
+            "missing term: step 1 leaves the cross term beta_u z1 z2 in dV/dt; the rudder must "
+            "cancel it with -beta_u z1 (the backstepping term).",
+        ),
+        (
+            (-Kr * z2 - fr + rcd + bu * z1) / b,
+            "flipped sign of the backstepping term: +beta_u z1 doubles the cross term "
+            "beta_u z1 z2 instead of cancelling it.",
+        ),
+        (
+            (Kr * z2 - fr + rcd - bu * z1) / b,
+            "flipped sign: +K_r z2 makes K_r z2^2 positive; the damping term is -K_r z2.",
+        ),
+        (
+            (-Kr * z2 - fr - bu * z1) / b,
+            "missing term: z2 = r - r_c, so z2_dot contains -r_c_dot; the rudder must supply "
+            "+r_c_dot (the command filter gives it exactly).",
+        ),
+        (
+            -Kr * z2 - fr + rcd - bu * z1,
+            "wrong coefficient: the rudder enters r_dot as b delta_r, so divide by b.",
+        ),
+        (
+            (-Kr * z2 - fr + rcd - bu * z1) * b,
+            "wrong coefficient: divide by b, the rudder's yaw authority, do not multiply.",
+        ),
+    ]
+    k = rep.worst
+    hint = _diagnose(
+        got,
+        mistakes,
+        "write dV/dt = z1 z1_dot + z2 z2_dot and choose b delta_r so that z2_dot = -K_r z2 - "
+        "beta_u z1.",
+    )
+    raise Fail(
+        f"with (z1, z2, f_r, b, r_c_dot, beta_u, K_r) = "
+        f"{fmt_args(X[k, [0, 1, 2, 3, 4, 5, 7]])} your delta_r0 = {got[k]:.6g} rad gives "
+        f"dV/dt = {rep.numeric[k]:.6g}, not {rep.claimed[k]:.6g} (max relative error "
+        f"{rep.max_rel_error:.2g} on {rep.n} states)",
+        hint,
+    )
+
+
+# z1_bar [rad], z2_bar [rad/s], K_psi, K_r [1/s], beta_u, cross [rad/s]
+_V4_CASES = samples(
+    N_BACKSTEP,
+    37,
+    [(-1.0, 1.0), (-0.1, 0.1), (0.05, 1.0), (0.05, 1.0), (0.46, 1.0), (-0.2, 0.2)],
+)
+
+
+@exercise("3.7", "Backstepping: dV4/dt with the cross term", "3", "function")
+def check_v4_rate(v4_dot):
+    """Exercise 3.7: ``v4_dot(z1_bar, z2_bar, K_psi, K_r, beta_u, cross)`` returns dV4/dt
+    [1/s] for V4 = (z1_bar^2 + z2_bar^2)/2 along the compensated error dynamics of the
+    corrected law, z1_bar_dot = -K_psi z1_bar - cross + beta_u z2_bar and
+    z2_bar_dot = -K_r z2_bar - beta_u z1_bar (cross = gamma U y_e (sin psi_e* - sin alpha) /
+    psi_bar, the Lapierre-Soetanto term).
+
+    The checker compares the student's expression with the rate of V4 along that field on
+    seeded states (:func:`auvlib.lyapunov.check_rate`).
+
+    Parameters
+    ----------
+    v4_dot : callable
+        The student's function of z1_bar [rad], z2_bar [rad/s], K_psi, K_r [1/s], beta_u and
+        cross [rad/s], returning dV4/dt [in the units of V4 per s].
+    """
+    X = _V4_CASES
+    got = _student_column(v4_dot, X, "your dV4/dt", "1/s")
+
+    def f(t, Y):
+        dY = np.zeros_like(Y)
+        dY[:, 0] = -Y[:, 2] * Y[:, 0] - Y[:, 5] + Y[:, 4] * Y[:, 1]
+        dY[:, 1] = -Y[:, 3] * Y[:, 1] - Y[:, 4] * Y[:, 0]
+        return dY
+
+    rep = _rate_check(lambda Y: 0.5 * (Y[:, 0] ** 2 + Y[:, 1] ** 2), lambda Y: got, f, X)
+    if rep.passed:
+        return f"Your dV4/dt matches the rate along the field on {rep.n} sampled states."
+    z1, z2, Kpsi, Kr, bu, cr = X.T
+    right = -Kpsi * z1**2 - Kr * z2**2 - z1 * cr
+    mistakes = [
+        (
+            -Kpsi * z1**2 - Kr * z2**2,
+            "missing term: the cross term -z1_bar cross stays in dV4/dt; -K_psi z1_bar^2 - K_r "
+            "z2_bar^2 alone is exact only at gamma = 0.",
+        ),
+        (
+            -Kpsi * z1**2 - Kr * z2**2 + z1 * cr,
+            "flipped sign: z1_bar_dot contains -cross, so dV4/dt has -z1_bar cross.",
+        ),
+        (
+            2.0 * right,
+            "wrong coefficient: V4 = (z1_bar^2 + z2_bar^2)/2, so dV4/dt = z1_bar z1_bar_dot + "
+            "z2_bar z2_bar_dot, without a factor 2.",
+        ),
+        (
+            right + 2.0 * bu * z1 * z2,
+            "the beta_u terms cancel: +beta_u z1_bar z2_bar from z1_bar_dot and -beta_u z2_bar "
+            "z1_bar from z2_bar_dot.",
+        ),
+    ]
+    k = rep.worst
+    hint = _diagnose(
+        got,
+        mistakes,
+        "expand dV4/dt = z1_bar z1_bar_dot + z2_bar z2_bar_dot with the two rates given.",
+    )
+    raise Fail(
+        f"with (z1_bar, z2_bar, K_psi, K_r, beta_u, cross) = {fmt_args(X[k])} your dV4/dt = "
+        f"{got[k]:.6g}, the rate along the field is {rep.numeric[k]:.6g} (max relative error "
+        f"{rep.max_rel_error:.2g} on {rep.n} states)",
+        hint,
+    )
