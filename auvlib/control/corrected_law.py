@@ -102,7 +102,8 @@ class CorrectedGains:
     adapt : gains evolve by the corrected (3.40)
     K_max : adapted gains stay below K_max times their nominal value, > 1
     gamma : weight of the Lapierre-Soetanto cross-term cancellation (errata 9) [1/(m s)],
-        >= 0; V = V1 + V2/gamma. Default 0: the cascade argument suffices (see the report)
+        >= 0; V = V1 + V4/gamma. Default 0: the cascade argument suffices
+        (:mod:`auvlib.derivations.proof_closure` states it and checks its conditions)
     omega_n, zeta : command filter of the desired yaw rate [rad/s], [-], > 0
     kappa_r : the filtered desired yaw rate is bounded by kappa_r delta_max max(u, u_min)
         [1/(m rad)], > 0: the steady yaw rate the rudder can hold scales with its limit

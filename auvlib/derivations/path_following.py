@@ -18,7 +18,23 @@ from ..lyapunov import LyapunovStep
 from ..models import ActuatorLimits
 from ..params import INFANTE, VehicleParams
 
-__all__ = ["sampling_box", "derivation_steps"]
+__all__ = ["path_window", "sampling_box", "derivation_steps"]
+
+
+def path_window(path):
+    """The stretch of path the derivation checks sample around: (xs, ys, s_hi), 200 points
+    [m] of the whole path if closed (s_hi its length) or of its first 200 m (s_hi = 200 m).
+
+    Parameters
+    ----------
+    path : Path
+        The path.
+    """
+    if path.closed:
+        xs, ys = path.sample(200)
+        return xs, ys, path.length
+    xs, ys = path.sample(200, 0.0, 200.0)
+    return xs, ys, 200.0
 
 
 def sampling_box(law, path):
@@ -33,12 +49,7 @@ def sampling_box(law, path):
     path : Path
         The path: positions lie within 30 m of its bounding box (of its first 200 m if open).
     """
-    if path.closed:
-        xs, ys = path.sample(200)
-        s_hi = path.length
-    else:
-        xs, ys = path.sample(200, 0.0, 200.0)
-        s_hi = 200.0
+    xs, ys, s_hi = path_window(path)
     pad = 30.0
     lo = [xs.min() - pad, ys.min() - pad, -math.pi, 0.5, -0.2, -0.2, 0.0, 0.05, 0.05, 0.05, 0.05]
     hi = [xs.max() + pad, ys.max() + pad, math.pi, 2.0, 0.2, 0.2, s_hi, 1.0, 1.0, 1.0, 1.0]

@@ -54,6 +54,7 @@ from ..lyapunov import (
     used_names,
 )
 from ..params import INFANTE, VehicleParams
+from .path_following import path_window
 
 __all__ = [
     "GAMMA_COMPOSITE",
@@ -98,12 +99,7 @@ def closure_box(path, gains: pf.CorrectedGains | None = None):
         The law's settings (default the recommended ones): the nominal gains and K_max.
     """
     g = pf.CorrectedGains() if gains is None else gains
-    if path.closed:
-        xs, ys = path.sample(200)
-        s_hi = path.length
-    else:
-        xs, ys = path.sample(200, 0.0, 200.0)
-        s_hi = 200.0
+    xs, ys, s_hi = path_window(path)
     pad = 30.0
     k0 = np.array([g.K_s0, g.K_psi0, g.K_u0, g.K_r0])
     lo = [xs.min() - pad, ys.min() - pad, -math.pi, 0.45, -0.5, -0.2, 0.0, *k0, *_LAW_LO]
@@ -316,60 +312,48 @@ def closure_steps(
         "6": "the saturation cancels; -beta_u z1_bar is step 3's +beta_u z2_bar mirrored",
         "7": "the cross term -z1_bar cross is kept: zero only at gamma = 0",
     }
-    S = LyapunovStep
-    steps = []
-    for key, loop in loops.items():
-        for name, eq, V, W, mask in base:
-            steps.append(
-                S(
-                    name=f"{name} ({key})",
-                    equation=eq,
-                    loop=loop,
-                    names=_NAMES,
-                    V=V,
-                    W=W,
-                    lo=lo,
-                    hi=hi,
-                    sign="any",
-                    mask=mask,
-                    note=notes[name[0]],
-                    expect_pass=True,
-                )
-            )
     zero, pos = loops["gamma = 0"], loops["gamma > 0"]
-    more = [
-        ("7 V4 without the cross term (gamma = 0)", zero, v4, w7_no_cross, "nonpositive", True,
-         "at gamma = 0 the book's claim -K_psi z1_bar^2 - K_r z2_bar^2 <= 0 is exact"),
-        ("wrong: 7 V4 without the cross term (gamma > 0)", pos, v4, w7_no_cross, "nonpositive",
-         False, "the claim of the earlier book: exact only at gamma = 0"),
-        ("8 V1 with psi_bar as input (gamma = 0)", zero, v1, w8, "any", True,
-         "sin psi_e* = sin alpha + c psi_bar, c in [-1, 1]"),
-        ("wrong: 8 V1 without its input (gamma = 0)", zero, v1, w8_no_input, "nonpositive", False,
-         "the printed (3.16) claim again: the psi_bar term is what the cascade must handle"),
-        ("9 V_xi, the compensation (gamma = 0)", zero, v_xi, w9, "any", True,
-         f"V_xi = (xi_1^2 + {C_XI:g} xi_2^2)/2 driven by e_1, e_2"),
-        ("10 V1 + V4/gamma (gamma > 0)", pos, v_comp, w10, "any", True,
-         "the cross term cancels up to U y_e c xi_1"),
-        ("wrong: 10 V1 + V4/gamma, xi_1 term dropped (gamma > 0)", pos, v_comp, w10_no_xi,
-         "nonpositive", False, "full cancellation holds only while xi_1 = 0"),
+    rows = [
+        (f"{name} ({key})", eq, loop, V, W, "any", mask, notes[name[0]], True)
+        for key, loop in loops.items()
+        for name, eq, V, W, mask in base
+    ]
+    eq = "corrected (3.13), (3.33)-(3.35)"
+    rows += [
+        ("7 V4 without the cross term (gamma = 0)", eq, zero, v4, w7_no_cross, "nonpositive",
+         away, "at gamma = 0 the book's claim -K_psi z1_bar^2 - K_r z2_bar^2 <= 0 is exact",
+         True),
+        ("wrong: 7 V4 without the cross term (gamma > 0)", eq, pos, v4, w7_no_cross,
+         "nonpositive", away, "the claim of the earlier book: exact only at gamma = 0", False),
+        ("8 V1 with psi_bar as input (gamma = 0)", eq, zero, v1, w8, "any", away,
+         "sin psi_e* = sin alpha + c psi_bar, c in [-1, 1]", True),
+        ("wrong: 8 V1 without its input (gamma = 0)", eq, zero, v1, w8_no_input, "nonpositive",
+         away, "the printed (3.16) claim again: the psi_bar term is what the cascade must handle",
+         False),
+        ("9 V_xi, the compensation (gamma = 0)", eq, zero, v_xi, w9, "any", away,
+         f"V_xi = (xi_1^2 + {C_XI:g} xi_2^2)/2 driven by e_1, e_2", True),
+        ("10 V1 + V4/gamma (gamma > 0)", eq, pos, v_comp, w10, "any", away,
+         "the cross term cancels up to U y_e c xi_1", True),
+        ("wrong: 10 V1 + V4/gamma, xi_1 term dropped (gamma > 0)", eq, pos, v_comp, w10_no_xi,
+         "nonpositive", away, "full cancellation holds only while xi_1 = 0", False),
     ]  # fmt: skip
-    for name, loop, V, W, sign, ok, note in more:
-        steps.append(
-            S(
-                name=name,
-                equation="corrected (3.13), (3.33)-(3.35)",
-                loop=loop,
-                names=_NAMES,
-                V=V,
-                W=W,
-                lo=lo,
-                hi=hi,
-                sign=sign,
-                mask=away,
-                note=note,
-                expect_pass=ok,
-            )
+    steps = [
+        LyapunovStep(
+            name=name,
+            equation=equation,
+            loop=loop,
+            names=_NAMES,
+            V=V,
+            W=W,
+            lo=lo,
+            hi=hi,
+            sign=sign,
+            mask=mask,
+            note=note,
+            expect_pass=ok,
         )
+        for name, equation, loop, V, W, sign, mask, note, ok in rows
+    ]
     return {st.name: st for st in steps}
 
 
