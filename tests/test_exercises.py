@@ -111,7 +111,7 @@ def test_registry_covers_the_four_chapters_in_order():
     assert list(ex.EXERCISES) == [
         *(f"A.{i}" for i in range(1, 7)),
         *(f"3.{i}" for i in range(1, 8)),
-        *(f"4.{i}" for i in range(1, 5)),
+        *(f"4.{i}" for i in range(1, 6)),
         *(f"H.{i}" for i in range(1, 5)),
     ]
     assert {e.kind for e in ex.EXERCISES.values()} == {"function", "number"}
@@ -299,6 +299,13 @@ WRONG = {
         (1.25, "along-track offset"),
         (1.1, "Table 4.4"),
         (2.0, "exercise 4.3"),
+    ],
+    "4.5": [
+        (lambda u, v, ud, vd: (u * vd - v * ud) / math.hypot(u, v), "(4.22) as printed"),
+        (lambda u, v, ud, vd: (v * ud - u * vd) / (u * u + v * v), "flipped sign"),
+        (lambda u, v, ud, vd: u * vd / (u * u + v * v), "missing term"),
+        (lambda u, v, ud, vd: (u * vd - v * ud) / (u * u), "not by u^2"),
+        (lambda u, v, ud, vd: vd / u, "chain rule"),
     ],
     "H.1": [
         (_vol(4.0), "radius r = d/2"),

@@ -50,6 +50,7 @@ from .chapter4 import (
     check_desired_point,
     check_follower_speed,
     check_outer_follower_speed,
+    check_sideslip_rate,
     check_triangle_angles,
 )
 from .core import EXERCISES, TEXT_WIDTH, CheckResult, Exercise, exercises_of
@@ -109,6 +110,7 @@ __all__ = [
     "check_triangle_angles",
     "check_follower_speed",
     "check_outer_follower_speed",
+    "check_sideslip_rate",
     "check_myring_volume",
     "H2_DEPTH",
     "check_pressure_range",

@@ -25,6 +25,7 @@ __all__ = [
     "check_triangle_angles",
     "check_follower_speed",
     "check_outer_follower_speed",
+    "check_sideslip_rate",
 ]
 
 
@@ -207,3 +208,71 @@ def check_outer_follower_speed(U_F):
     else:
         hint = "use your function of exercise 4.3 with (a, b) of the port follower of exercise 4.2."
     raise Fail(f"{x:.6g} m/s is not the outer follower's steady speed", hint)
+
+
+# u_L [m/s], v_L [m/s], u_L_dot, v_L_dot [m/s^2]
+_SIDESLIP_CASES = samples(200, 45, [(0.5, 2.0), (-0.3, 0.3), (-0.05, 0.05), (-0.05, 0.05)])
+
+
+@exercise("4.5", "The leader's sideslip rate in (4.22)", "4", "function")
+def check_sideslip_rate(beta_dot):
+    """Exercise 4.5: ``beta_dot(u_L, v_L, u_L_dot, v_L_dot)`` returns the rate [rad/s] of the
+    leader's sideslip beta_L = atan2(v_L, u_L), the term of d psi_bar_EF/dt in (4.22) (printed
+    with U_L where U_L^2 belongs, errata 12).
+
+    The checker differentiates beta_L numerically along u_dot = u_L_dot, v_dot = v_L_dot on
+    seeded states (:func:`auvlib.lyapunov.check_rate`) and compares.
+
+    Parameters
+    ----------
+    beta_dot : callable
+        The student's function of u_L, v_L [m/s] and u_L_dot, v_L_dot [m/s^2], returning
+        d beta_L / dt [rad/s].
+    """
+    from ..lyapunov import check_rate  # lazily: the exercises import without the kernels
+
+    X = _SIDESLIP_CASES
+    got = np.array(
+        [
+            as_number(call(beta_dot, tuple(map(float, row)), fmt_args(row)), "your rate", "rad/s")
+            for row in X
+        ]
+    )
+
+    def f(t, Y):
+        dY = np.zeros_like(Y)
+        dY[:, 0], dY[:, 1] = Y[:, 2], Y[:, 3]
+        return dY
+
+    rep = check_rate(
+        lambda t, Y: np.arctan2(Y[:, 1], Y[:, 0]), lambda t, Y: got, f, X, sign="any", rtol=1e-6
+    )
+    if rep.passed:
+        return f"Matches d beta_L/dt along the flow on {rep.n} sampled states."
+    u, v, ud, vd = X.T
+    U2 = u * u + v * v
+    mistakes = [
+        (
+            (u * vd - v * ud) / np.sqrt(U2),
+            "wrong coefficient: that is (4.22) as printed, divided by U_L; the derivative of "
+            "atan2(v, u) divides by U_L^2 = u^2 + v^2 (errata item 12).",
+        ),
+        ((v * ud - u * vd) / U2, "flipped sign: d/dt atan2(v, u) = (u v_dot - v u_dot) / U^2."),
+        (
+            u * vd / U2,
+            "missing term: the surge acceleration also turns the velocity: -v u_dot / U^2.",
+        ),
+        ((u * vd - v * ud) / (u * u), "divide by U^2 = u^2 + v^2, not by u^2."),
+    ]
+    hint = next(
+        (h for w, h in mistakes if close(got, w, 1e-9, 1e-12)),
+        "differentiate beta_L = atan2(v_L, u_L) with the chain rule: d atan2(y, x) = (x dy - y "
+        "dx) / (x^2 + y^2).",
+    )
+    k = rep.worst
+    raise Fail(
+        f"with (u_L, v_L, u_L_dot, v_L_dot) = {fmt_args(X[k])} your rate is {got[k]:.6g} rad/s, "
+        f"the rate along the flow is {rep.numeric[k]:.6g} (max relative error "
+        f"{rep.max_rel_error:.2g} on {rep.n} states)",
+        hint,
+    )
