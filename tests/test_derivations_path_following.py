@@ -33,3 +33,13 @@ def test_derivation_covers_the_errata():
         assert n in names and not STEPS[n].expect_pass
     for n in ("V1 corrected", "V2 corrected", "V3 corrected", "V4 corrected"):
         assert n in names and STEPS[n].expect_pass
+
+
+def test_path_window_covers_closed_paths_whole_and_open_paths_for_200_m():
+    from auvlib import paths
+
+    xs, ys, s_hi = dpf.path_window(paths.Circle(radius=50.0))
+    assert s_hi == pytest.approx(2 * 3.141592653589793 * 50.0)
+    assert xs.min() == pytest.approx(-50.0, abs=1.0) and ys.max() == pytest.approx(50.0, abs=1.0)
+    xs, ys, s_hi = dpf.path_window(paths.make_path("line"))
+    assert s_hi == 200.0 and xs.max() - xs.min() == pytest.approx(200.0, rel=1e-6)
