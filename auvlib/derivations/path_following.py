@@ -18,7 +18,23 @@ from ..lyapunov import LyapunovStep
 from ..models import ActuatorLimits
 from ..params import INFANTE, VehicleParams
 
-__all__ = ["sampling_box", "derivation_steps"]
+__all__ = ["path_window", "sampling_box", "derivation_steps"]
+
+
+def path_window(path):
+    """The stretch of path the derivation checks sample around: (xs, ys, s_hi), 200 points
+    [m] of the whole path if closed (s_hi its length) or of its first 200 m (s_hi = 200 m).
+
+    Parameters
+    ----------
+    path : Path
+        The path.
+    """
+    if path.closed:
+        xs, ys = path.sample(200)
+        return xs, ys, path.length
+    xs, ys = path.sample(200, 0.0, 200.0)
+    return xs, ys, 200.0
 
 
 def sampling_box(law, path):
@@ -33,12 +49,7 @@ def sampling_box(law, path):
     path : Path
         The path: positions lie within 30 m of its bounding box (of its first 200 m if open).
     """
-    if path.closed:
-        xs, ys = path.sample(200)
-        s_hi = path.length
-    else:
-        xs, ys = path.sample(200, 0.0, 200.0)
-        s_hi = 200.0
+    xs, ys, s_hi = path_window(path)
     pad = 30.0
     lo = [xs.min() - pad, ys.min() - pad, -math.pi, 0.5, -0.2, -0.2, 0.0, 0.05, 0.05, 0.05, 0.05]
     hi = [xs.max() + pad, ys.max() + pad, math.pi, 2.0, 0.2, 0.2, s_hi, 1.0, 1.0, 1.0, 1.0]
@@ -74,8 +85,10 @@ def derivation_steps(path=None, params: VehicleParams = INFANTE) -> dict:
       law whose T is (3.30). Fails as printed, passes with errata 6's F5, F6.
     - "V4 printed (3.35)": V4 = (r_e^2 + u_e^2 + psi_bar^2)/2 with the printed law's r_e.
       Fails.
-    - "V2 corrected", "V3 corrected", "V4 corrected": the corrected law (rudder limit on).
-      Pass; V4's claim -K_psi z1_bar^2 - K_r z2_bar^2 <= 0 holds with the limits active.
+    - "V2 corrected", "V3 corrected", "V4 corrected": the corrected law (rudder limit on,
+      gamma = 0). Pass; V4's claim -K_psi z1_bar^2 - K_r z2_bar^2 - z1_bar cross is exact for
+      every gamma, and <= 0 at gamma = 0, where cross = 0, with the limits active (the
+      convergence of x_e, y_e: :mod:`auvlib.derivations.proof_closure`).
 
     Parameters
     ----------
@@ -232,7 +245,12 @@ def derivation_steps(path=None, params: VehicleParams = INFANTE) -> dict:
         return 0.5 * (g["z1_bar"] ** 2 + g["z2_bar"] ** 2)
 
     def w_v4_corr(g):
-        return -g["K_psi"] * g["z1_bar"] ** 2 - g["K_r"] * g["z2_bar"] ** 2
+        # exact for every gamma: the cross term -z1_bar cross vanishes only at gamma = 0
+        # (the default, where the claimed sign <= 0 holds); auvlib.derivations.proof_closure
+        # checks both cases and derives the compensation states step by step
+        return (
+            -g["K_psi"] * g["z1_bar"] ** 2 - g["K_r"] * g["z2_bar"] ** 2 - g["z1_bar"] * g["cross"]
+        )
 
     L = loops
     S = LyapunovStep
@@ -429,7 +447,7 @@ def derivation_steps(path=None, params: VehicleParams = INFANTE) -> dict:
             sign="nonpositive",
             mask=away_from_wrap,
             t=0.0,
-            note="command-filtered backstepping: exact with the rudder limit on",
+            note="command-filtered backstepping, gamma = 0: exact with the rudder limit on",
             expect_pass=True,
         ),
     ]
