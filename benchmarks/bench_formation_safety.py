@@ -16,7 +16,10 @@ mode; dopri5, rtol 1e-6, atol 1e-8, samples every 0.5 s; chunks of min(25, N) ru
 The kernels are compiled (and cached) by a warm-up before anything is timed. "run s" is the
 mean compute time of one run on one core (a chunk's wall time over its runs); "1000 runs" is
 1000 x run s / workers, the extrapolation to the issue's target (<= 2 min per scenario); the
-campaign's own wall time is printed too. Machines are shared: compare ratios within one run.
+campaign's own wall time is printed too. "out C" counts the starts (cbf only) where some pair
+is outside the barrier's safe set C = {h >= 0, psi_1 >= 0}, from which nothing is guaranteed;
+"infeas." the runs with an instant at which some follower's program had no feasible command.
+Machines are shared: compare ratios within one run.
 """
 
 from __future__ import annotations
@@ -67,7 +70,8 @@ def main(argv=None) -> int:
     )
     head = (
         f"{'scenario':<9} {'mode':<10} {'runs':>5} {'closer':>6} {'formed<=900s':>12} "
-        f"{'min sep m':>9} {'infeas.':>7} {'steps max':>9} {'run s':>6} {'1000 runs s':>11}"
+        f"{'min sep m':>9} {'out C':>5} {'infeas.':>7} {'steps max':>9} {'run s':>6} "
+        f"{'1000 runs s':>11}"
     )
     print(head)
     print("-" * len(head))
@@ -76,7 +80,8 @@ def main(argv=None) -> int:
         print(
             f"{s['scenario']:<9} {s['mode']:<10} {s['runs']:>5} {s['closer']:>6} "
             f"{100 * s['formed_within']:>11.1f}% {s['min_separation_m']:>9.2f} "
-            f"{s['infeasible_runs']:>7} {s['steps_max']:>9} {s['run_s']:>6.3f} {est:>11.0f}"
+            f"{s['outside_C_starts']:>5} {s['infeasible_runs']:>7} {s['steps_max']:>9} "
+            f"{s['run_s']:>6.3f} {est:>11.0f}"
         )
     print(
         f"target: 0 runs closer than the radius, >= 99 % formed within 900 s, "

@@ -21,10 +21,18 @@ def test_rows_depend_on_the_seed_alone_and_modes_share_starts():
         if r["mode"] == "cbf":
             assert not r["closer"]
         else:
-            assert r["cbf_active_samples"] == 0
+            assert r["cbf_active_samples"] == 0 and not r["start_outside_C"]
     (s_cbf, s_off) = res.summary()
     assert s_cbf["runs"] == s_off["runs"] == 3 and s_cbf["closer"] == 0
     assert 0.0 <= s_off["formed_within"] <= 1.0 and res.workers == 1
+    assert s_cbf["outside_C_starts"] == sum(r["start_outside_C"] for r in res.rows[:3])
+
+
+def test_start_outside_the_safe_set_is_flagged():
+    # seed 24 of the failure scenario starts with a pair closing inside the barrier's reach
+    spec = SeparationSpec(scenarios=("failure",), runs=1, seed=24)
+    (row,) = run_chunk(spec, "failure", "cbf", [24])
+    assert row["start_outside_C"] is True
 
 
 @pytest.mark.parametrize(

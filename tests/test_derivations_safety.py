@@ -4,6 +4,7 @@ same check fails with the filter off."""
 import numpy as np
 import pytest
 
+from auvlib.control.formation.safety import pair_barrier
 from auvlib.derivations import safety as ds
 
 
@@ -34,7 +35,7 @@ def test_pair_barrier_reads_the_distance():
     loop = ds.barrier_loop()
     lo, hi = ds.sampling_box(loop)
     X = 0.5 * (lo + hi)[None, :].repeat(2, axis=0)
-    g = ds.pair_barrier(loop, 1, 2, X)
+    g = pair_barrier(loop, 1, 2, X)
     sf = loop.spec.safety
     assert np.allclose(g["h"], -(sf.barrier_distance**2))  # both followers at the box's centre
     with pytest.raises(ValueError, match="safety"):
@@ -43,4 +44,4 @@ def test_pair_barrier_reads_the_distance():
         from auvlib.control.formation import formation_loop
 
         plain = formation_loop(fm.triangle(2, 20.0), paths.make_path("circle", size=50.0))
-        ds.pair_barrier(plain, 1, 2, X[:, : plain.nx])
+        pair_barrier(plain, 1, 2, X[:, : plain.nx])

@@ -2,7 +2,8 @@
 
 The filter claims, for every pair (i, j) of vehicles and with psi_1 = h_dot + lambda h,
 
-1. **the rate**: psi_1_dot = h_ddot + lambda h_dot, h_ddot = 2 abs(w)^2 + 2 q.(z_ddot_i -
+1. **the rate**: psi_1_dot = h_ddot + lambda h_dot
+   (:func:`auvlib.control.formation.safety.pair_barrier`), h_ddot = 2 abs(w)^2 + 2 q.(z_ddot_i -
    z_ddot_j), with the look-ahead points' accelerations z_ddot = R(psi) (u_dot - r (v + l r),
    v_dot + l r_dot + r u) taken from the closed loop's own vector field. Checked against the
    central difference of psi_1 along the flow (:func:`auvlib.lyapunov.check_rate`): a wrong term
@@ -28,11 +29,11 @@ import numpy as np
 from .. import formation as fm
 from .. import paths
 from ..control.formation import formation_loop, layout
-from ..control.formation.safety import SafetyFilter
+from ..control.formation.safety import SafetyFilter, pair_barrier
 from ..lyapunov import RateCheck, check_rate, loop_field, loop_signals, sample_box
 from . import formation as formation_steps
 
-__all__ = ["SPREAD_M", "BarrierCheck", "barrier_loop", "sampling_box", "pair_barrier", "check"]
+__all__ = ["SPREAD_M", "BarrierCheck", "barrier_loop", "sampling_box", "check"]
 
 #: Half-width [m] of the square about the leader the followers are sampled in.
 SPREAD_M = 14.0
@@ -119,64 +120,6 @@ def sampling_box(loop) -> tuple:
         lo[o : o + 11] = [-s, -50 - s, -math.pi, 0.5, -0.2, -0.08, -0.04, -0.005, -0.3, -0.02, 0.5]
         hi[o : o + 11] = [s, -50 + s, math.pi, 1.8, 0.2, 0.08, 0.04, 0.005, 0.3, 0.02, 1.8]
     return lo, hi
-
-
-def _point(X, dX, o, ell, Vc):
-    """Look-ahead point, its velocity (from the states) and its acceleration (from the field)."""
-    psi, u, v, r = X[:, o + 2], X[:, o + 3], X[:, o + 4], X[:, o + 5]
-    c, s = np.cos(psi), np.sin(psi)
-    z = np.stack((X[:, o] + ell * c, X[:, o + 1] + ell * s), axis=1)
-    vb = np.stack((u, v + ell * r), axis=1)
-    zd = np.stack((c * vb[:, 0] - s * vb[:, 1] + Vc[0], s * vb[:, 0] + c * vb[:, 1] + Vc[1]), 1)
-    if dX is None:
-        return z, zd, None
-    ud, vd, rd = dX[:, o + 3], dX[:, o + 4], dX[:, o + 5]
-    bx = ud - r * (v + ell * r)
-    by = vd + ell * rd + r * u
-    return z, zd, np.stack((c * bx - s * by, s * bx + c * by), axis=1)
-
-
-def pair_barrier(loop, i: int, j: int, X, dX=None) -> dict:
-    """h, h_dot, psi_1 and, given the field dX, h_ddot and psi_1_dot of the pair (i, j).
-
-    Parameters
-    ----------
-    loop : ClosedLoop
-        A formation loop built with a :class:`~auvlib.control.formation.safety.SafetyFilter`.
-    i, j : int
-        Vehicle ids.
-    X : numpy.ndarray
-        (N, nx) states.
-    dX : numpy.ndarray or None
-        (N, nx) the loop's vector field at X (:func:`auvlib.lyapunov.loop_field`).
-
-    Returns
-    -------
-    dict
-        name -> (N,) arrays [m^2, m^2/s, m^2/s^2]: "h", "h_dot", "psi_1" and, with dX,
-        "h_ddot", "psi_1_dot", "margin" (psi_1_dot + lambda psi_1) and "scale".
-    """
-    sp = loop.spec
-    sf = sp.safety
-    if sf is None:
-        raise ValueError("loop must be built with safety=SafetyFilter(...)")
-    lay = layout(loop)
-    ell, lam, D = sf.lookahead, sf.rate, sf.barrier_distance
-    Vc = (sp.current.V_x, sp.current.V_y)
-    zi, wi, ai = _point(X, dX, lay.state_offsets[i], ell, Vc)
-    zj, wj, aj = _point(X, dX, lay.state_offsets[j], ell, Vc)
-    q = zi - zj
-    w = wi - wj
-    h = np.sum(q * q, axis=1) - D * D
-    hd = 2.0 * np.sum(q * w, axis=1)
-    out = {"h": h, "h_dot": hd, "psi_1": hd + lam * h}
-    if dX is not None:
-        hdd = 2.0 * np.sum(w * w, axis=1) + 2.0 * np.sum(q * (ai - aj), axis=1)
-        out["h_ddot"] = hdd
-        out["psi_1_dot"] = hdd + lam * hd
-        out["margin"] = hdd + 2.0 * lam * hd + lam * lam * h
-        out["scale"] = np.maximum.reduce([np.abs(hdd), np.abs(2 * lam * hd), np.abs(lam**2 * h)])
-    return out
 
 
 def check(mode: str = "cbf", n: int = 20_000, seed: int = 0, rtol: float = 1e-4) -> list:

@@ -60,6 +60,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from ... import validate
 from ..._jit import jit
 from ...formation import Formation
@@ -77,6 +79,8 @@ __all__ = [
     "lookahead_state",
     "cbf_filter",
     "compensate",
+    "pair_barrier",
+    "outside_safe_set",
 ]
 
 #: INFANTE's length [m] (:data:`auvlib.params.INFANTE_RIGID_BODY`), the unit of the radius.
@@ -440,3 +444,90 @@ def compensate(xf, p, g, fm, df, dr_law, dr_applied):
     co = coefficients_kernel(p, fm)
     ug = max(xf[3], p[g + _G.u_min])
     df[I_XI2] += co.N_uudr * ug * ug / co.I_r * (dr_applied - dr_law)
+
+
+# --------------------------------------------------------------------------------------------
+# The barrier's values from states (numpy: the checks and the campaign's start test)
+
+
+def _point(X, dX, o, ell, Vc):
+    """Look-ahead point, its velocity (from the states) and its acceleration (from the field)."""
+    psi, u, v, r = X[:, o + 2], X[:, o + 3], X[:, o + 4], X[:, o + 5]
+    c, s = np.cos(psi), np.sin(psi)
+    z = np.stack((X[:, o] + ell * c, X[:, o + 1] + ell * s), axis=1)
+    vb = np.stack((u, v + ell * r), axis=1)
+    zd = np.stack((c * vb[:, 0] - s * vb[:, 1] + Vc[0], s * vb[:, 0] + c * vb[:, 1] + Vc[1]), 1)
+    if dX is None:
+        return z, zd, None
+    ud, vd, rd = dX[:, o + 3], dX[:, o + 4], dX[:, o + 5]
+    bx = ud - r * (v + ell * r)
+    by = vd + ell * rd + r * u
+    return z, zd, np.stack((c * bx - s * by, s * bx + c * by), axis=1)
+
+
+def pair_barrier(loop, i: int, j: int, X, dX=None) -> dict:
+    """h, h_dot, psi_1 and, given the field dX, h_ddot and psi_1_dot of the pair (i, j).
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        A formation loop built with a :class:`~auvlib.control.formation.safety.SafetyFilter`.
+    i, j : int
+        Vehicle ids.
+    X : numpy.ndarray
+        (N, nx) states.
+    dX : numpy.ndarray or None
+        (N, nx) the loop's vector field at X (:func:`auvlib.lyapunov.loop_field`).
+
+    Returns
+    -------
+    dict
+        name -> (N,) arrays [m^2, m^2/s, m^2/s^2]: "h", "h_dot", "psi_1" and, with dX,
+        "h_ddot", "psi_1_dot", "margin" (psi_1_dot + lambda psi_1) and "scale".
+    """
+    sp = loop.spec
+    sf = sp.safety
+    if sf is None:
+        raise ValueError("loop must be built with safety=SafetyFilter(...)")
+    from .loop import layout  # the loop imports this module
+
+    lay = layout(loop)
+    ell, lam, D = sf.lookahead, sf.rate, sf.barrier_distance
+    Vc = (sp.current.V_x, sp.current.V_y)
+    zi, wi, ai = _point(X, dX, lay.state_offsets[i], ell, Vc)
+    zj, wj, aj = _point(X, dX, lay.state_offsets[j], ell, Vc)
+    q = zi - zj
+    w = wi - wj
+    h = np.sum(q * q, axis=1) - D * D
+    hd = 2.0 * np.sum(q * w, axis=1)
+    out = {"h": h, "h_dot": hd, "psi_1": hd + lam * h}
+    if dX is not None:
+        hdd = 2.0 * np.sum(w * w, axis=1) + 2.0 * np.sum(q * (ai - aj), axis=1)
+        out["h_ddot"] = hdd
+        out["psi_1_dot"] = hdd + lam * hd
+        out["margin"] = hdd + 2.0 * lam * hd + lam * lam * h
+        out["scale"] = np.maximum.reduce([np.abs(hdd), np.abs(2 * lam * hd), np.abs(lam**2 * h)])
+    return out
+
+
+def outside_safe_set(loop, X) -> np.ndarray:
+    """(N,) bool: the states of X where some pair is outside C = {h >= 0, psi_1 >= 0}, the set
+    the guarantee starts from (module docstring).
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        A formation loop built with a :class:`SafetyFilter`.
+    X : numpy.ndarray
+        (N, nx) states, e.g. a campaign's initial states.
+    """
+    from .loop import layout
+
+    X = np.atleast_2d(np.asarray(X, dtype=float))
+    n = layout(loop).n_vehicles
+    out = np.zeros(X.shape[0], dtype=bool)
+    for i in range(n):
+        for j in range(i + 1, n):
+            g = pair_barrier(loop, i, j, X)
+            out |= (g["h"] < 0) | (g["psi_1"] < 0)
+    return out

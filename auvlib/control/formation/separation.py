@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ... import validate
-from .safety import DEFAULT_RADIUS_HULLS, SAFETY_MODES, SafetyFilter
+from .safety import DEFAULT_RADIUS_HULLS, SAFETY_MODES, SafetyFilter, outside_safe_set
 from .scenarios import FORM_TOLERANCE_M, acceptance_scenarios, build, metrics
 from .starts import run, scattered_start
 
@@ -124,8 +124,9 @@ def run_chunk(spec: SeparationSpec, scenario: str, mode: str, seeds) -> list:
     list of dict
         One row per start: scenario, mode, seed, min_separation_m, violations (samples below
         r_s), closer (bool), formed_within (bool), time_to_form_s (None: never),
-        cbf_infeasible_samples, cbf_active_samples, steps, stop_reason, wall_s (the chunk's
-        wall time shared equally).
+        start_outside_C (some pair starts outside the barrier's safe set, where the guarantee
+        does not apply; "cbf" only, else False), cbf_infeasible_samples,
+        cbf_active_samples, steps, stop_reason, wall_s (the chunk's wall time shared equally).
     """
     t0 = time.perf_counter()
     sc = _scenario(scenario)
@@ -133,6 +134,7 @@ def run_chunk(spec: SeparationSpec, scenario: str, mode: str, seeds) -> list:
     loop = build(sc, safety=sf)
     seeds = [int(s) for s in seeds]
     X0 = np.stack([scattered_start(loop, seed=s) for s in seeds])
+    outside = outside_safe_set(loop, X0) if mode == "cbf" else np.zeros(len(seeds), bool)
     res = run(loop, X0, sc.t_final, parallel=False, max_steps=2_000_000)
     wall = (time.perf_counter() - t0) / len(seeds)
     rows = []
@@ -153,6 +155,7 @@ def run_chunk(spec: SeparationSpec, scenario: str, mode: str, seeds) -> list:
                 and ttf is not None
                 and ttf <= spec.form_within,
                 "time_to_form_s": ttf,
+                "start_outside_C": bool(outside[i]),
                 "cbf_infeasible_samples": int(np.sum(ri["cbf_infeasible"] > 0)),
                 "cbf_active_samples": int(np.sum(ri["cbf_active"] > 0)),
                 "steps": int(np.atleast_1d(ri.n_steps)[0]) if ri.n_steps is not None else -1,
@@ -189,8 +192,9 @@ class SeparationResult:
 
     def summary(self) -> list:
         """One dict per (scenario, mode): runs, closer (runs below r_s), formed_within
-        (fraction), min_separation_m (the closest over the runs), infeasible_runs (runs with
-        any infeasible instant), steps_max, run_s (mean compute time per run [s], one core).
+        (fraction), min_separation_m (the closest over the runs), outside_C_starts (runs
+        starting outside the safe set), infeasible_runs (runs with any infeasible instant),
+        steps_max, run_s (mean compute time per run [s], one core).
         """
         out = []
         for sc in self.spec.scenarios:
@@ -204,6 +208,7 @@ class SeparationResult:
                         "closer": sum(r["closer"] for r in rows),
                         "formed_within": sum(r["formed_within"] for r in rows) / len(rows),
                         "min_separation_m": min(r["min_separation_m"] for r in rows),
+                        "outside_C_starts": sum(r["start_outside_C"] for r in rows),
                         "infeasible_runs": sum(r["cbf_infeasible_samples"] > 0 for r in rows),
                         "steps_max": max(r["steps"] for r in rows),
                         "run_s": float(np.mean([r["wall_s"] for r in rows])),
