@@ -76,6 +76,7 @@ parts:
           - file: book/api/auvlib/derivations/current
           - file: book/api/auvlib/metrics
           - file: book/api/auvlib/roa
+          - file: book/api/auvlib/guidance_study
           - file: book/api/auvlib/lyapunov
           - file: book/api/auvlib/fuzzy/engine
           - file: book/api/auvlib/fuzzy/thesis

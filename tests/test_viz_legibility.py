@@ -136,6 +136,20 @@ def _roa(law, times):
     return RegionOfAttraction(law, g, times, z, z, 600.0, 0.1)
 
 
+def _cmap(law, seed):
+    # a ConvergenceMap of the chapter's size (6 k_delta x 6 tau), outcomes drawn at random
+    from auvlib.guidance_study import ConvergenceMap
+
+    rng = np.random.default_rng(seed)
+    out = rng.integers(0, 5, (6, 6))
+    tr = np.where(out == 0, rng.uniform(70.0, 1300.0, (6, 6)), np.inf)
+    kd = np.array([0.01, 0.02, 0.05, 0.1, 0.2, 1.0])
+    tau = np.array([0.0, 1.0, 10.0, 25.0, 50.0, 100.0])
+    return ConvergenceMap(
+        law, "circle R=50 outside", "rudder 0.4 rad", 0.785, kd, tau, out, tr, 1500.0
+    )
+
+
 def _fig(obj):
     """The Figure of what a plotting function returns (Figure, Axes, array of Axes, tuple)."""
     if isinstance(obj, tuple):
@@ -386,6 +400,13 @@ FIGURES = {
         lambda r: vpf.plot_roa(
             [_roa("corrected", [100, 120, 90, 95, 200, 210, 80, 85]), _roa("baseline", [90] * 8)],
             CIRCLE,
+        ),
+        [INLINE],
+    ),
+    "path_following.plot_convergence_map": (
+        lambda r: vpf.plot_convergence_map(
+            [_cmap(n, k) for k, n in enumerate(("printed, all three", "baseline", "corrected"))]
+            + [_cmap("printed, (3.30) + (3.40)", 7), _cmap("printed, as printed", 8)]
         ),
         [INLINE],
     ),

@@ -40,6 +40,7 @@ __all__ = [
     "metrics_lines",
     "plot_beta_coefficient",
     "plot_bode_339",
+    "plot_convergence_map",
     "plot_dashboard",
     "plot_printed_commands",
     "plot_roa",
@@ -609,6 +610,74 @@ def plot_roa(results, path, axes=None):
 
 def _step(a):
     return float(a[1] - a[0]) if a.size > 1 else 1.0
+
+
+#: Colours of the outcomes of :data:`auvlib.guidance_study.OUTCOMES`, best first.
+_OUTCOME_COLOURS = ("#1a9850", "#a6d96a", "#fee08b", "#bdbdbd", "#d73027")
+
+
+def plot_convergence_map(maps, outcomes=None, ncols: int = 3):
+    """Where each law converges in the (k_delta, tau) plane: one panel per
+    :class:`auvlib.guidance_study.ConvergenceMap`, each cell coloured by its outcome and
+    labelled with the reaching time [s] (0.1 m) where the law converges.
+
+    Parameters
+    ----------
+    maps : sequence of ConvergenceMap
+        The maps, one panel each (same scenario, limits and theta_a expected; the title states
+        those of the first).
+    outcomes : sequence of str or None
+        The outcome names, best first (default :data:`auvlib.guidance_study.OUTCOMES`).
+    ncols : int
+        Panels per row, >= 1.
+
+    Returns
+    -------
+    Figure
+    """
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.patches import Patch
+
+    if outcomes is None:
+        from auvlib.guidance_study import OUTCOMES as outcomes
+    maps = list(maps)
+    if not maps:
+        raise ValueError("maps must hold at least one ConvergenceMap")
+    if not isinstance(ncols, int) or isinstance(ncols, bool) or ncols < 1:
+        raise ValueError(f"ncols must be an integer >= 1, got {ncols!r}")
+    n_out = len(outcomes)
+    if n_out > len(_OUTCOME_COLOURS):
+        raise ValueError(f"outcomes must hold at most {len(_OUTCOME_COLOURS)} names")
+    ncols = min(ncols, len(maps))
+    nrows = math.ceil(len(maps) / ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, 3.3 * nrows + 0.9), squeeze=False)
+    cmap = ListedColormap(_OUTCOME_COLOURS[:n_out])
+    norm = BoundaryNorm(np.arange(n_out + 1) - 0.5, n_out)
+    for ax, m in zip(axes.flat, maps, strict=False):
+        ax.imshow(m.outcome, cmap=cmap, norm=norm, origin="lower", aspect="auto")
+        for (i, j), tr in np.ndenumerate(m.reaching_time_s):
+            if m.outcome[i, j] == 0 and np.isfinite(tr):
+                ax.text(j, i, f"{tr:.0f}", ha="center", va="center", fontsize="small")
+        ax.set_xticks(range(m.tau.size), [f"{t:g}" for t in m.tau])
+        ax.set_yticks(range(m.k_delta.size), [f"{k:g}" for k in m.k_delta])
+        ax.set_xlabel(r"ramp $\tau$ [s]")
+        ax.set_ylabel(r"$k_\delta$ [1/m]")
+        ax.set_title(f"{m.law}\n{100 * m.fraction_converged:.0f} % of cells converge")
+    for ax in list(axes.flat)[len(maps) :]:
+        ax.set_axis_off()
+    m0 = maps[0]
+    fig.legend(
+        handles=[Patch(color=_OUTCOME_COLOURS[k], label=o) for k, o in enumerate(outcomes)],
+        loc="lower center",
+        ncol=n_out,
+        frameon=False,
+    )
+    fig.suptitle(
+        f"{m0.scenario}, {m0.limits}, theta_a = {math.degrees(m0.theta_a):.0f} deg, "
+        f"{m0.t_final_s:.0f} s: outcome per (k_delta, tau); numbers: reaching time [s]"
+    )
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    return ensure_legible(fig)
 
 
 def markdown_table(headers, rows) -> str:
