@@ -13,6 +13,7 @@ from auvlib import paths
 from auvlib.control import formation as L
 from auvlib.control.formation import scenarios as S
 from auvlib.control.formation.backstepping import BacksteppingGains
+from auvlib.control.formation.vector import H
 
 
 @pytest.fixture(scope="module")
@@ -70,6 +71,23 @@ def test_errata_12_printed_angle_leaves_metres_of_error():
     assert min(res[f"e_{k}"][late].min() for k in (1, 2)) > 1.0
     assert min(res[f"e_{k}"][late].mean() for k in (1, 2)) > 5.0
     assert max(ok[f"e_{k}"][late].max() for k in (1, 2)) < 1e-3
+
+
+def test_errata_12_exactly_as_printed_differs_from_the_hybrid():
+    sc = S.thesis_scenario()
+    exact = S.build(sc, printed_angle=True, printed_everywhere=True)
+    hybrid = S.build(sc, printed_angle=True)
+    assert exact.params[H.printed] == 2.0 and hybrid.params[H.printed] == 1.0
+    assert exact.spec.printed_everywhere and not hybrid.spec.printed_everywhere
+    res = L.run(exact, L.initial_state(exact), 900.0)
+    ref = L.run(hybrid, L.initial_state(hybrid), 900.0)
+    late = res.t >= 600
+    assert not res.diverged
+    # exactly as printed, the followers also stay metres off their places, differently
+    assert min(res[f"e_{k}"][late].mean() for k in (1, 2)) > 5.0
+    assert np.abs(res["e_2"][late] - ref["e_2"][late]).max() > 1.0
+    with pytest.raises(ValueError, match="printed_everywhere=True needs printed_angle=True"):
+        S.build(sc, printed_everywhere=True)
 
 
 def test_errata_13_uncancelled_sway_leaves_a_residual_on_the_circle():

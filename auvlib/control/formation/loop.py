@@ -28,7 +28,13 @@ the next vehicle up the chain with the composed offset
 
 ``printed_angle=True`` computes the r_L d terms of the desired point's velocity with the angle
 theta_delta - psi_L - psi_F of (4.17)-(4.20), (4.27) as printed (errata 12), to show what the
-slip does in simulation.
+slip does in simulation. Alone it is a *hybrid*: the printed angle enters the guidance velocity
+of (4.19)/(4.27) only, while the law's error rates (4.17) and the guidance's rate use the true
+desired-point velocity and acceleration. With ``printed_everywhere=True`` too, the law is
+simulated exactly as printed: the printed velocity, G = V_L + r_L d (sin b, cos b) with
+b = theta_delta - psi_L - 2 psi_F in inertial axes, replaces the desired point's velocity in
+every term the law computes, and its exact rate (with db/dt = -r_L - 2 r_F) replaces the
+acceleration; the formation errors themselves are always the true (4.10).
 """
 
 from __future__ import annotations
@@ -121,6 +127,7 @@ def _eval(t, x, p, dx, sig, want):
     av = int(p[H.avoid_at])
     law = int(p[H.law])
     printed = p[H.printed] > 0.0
+    everywhere = p[H.printed] > 1.5
     Vcx = p[fp + PL.V_cx]
     Vcy = p[fp + PL.V_cy]
     # ---- the leader
@@ -201,6 +208,16 @@ def _eval(t, x, p, dx, sig, want):
             gyf = U_L * math.sin(chi_L - xf[2]) + lr * d_ab * math.cos(ang)
             Gx = cf * gxf - sf * gyf
             Gy = sf * gxf + cf * gyf
+            if everywhere:
+                # exactly as printed: G = V_L + r_L d (sin b, cos b), b = ang - psi_F, also in
+                # the law's error rates (4.17); its rate replaces the acceleration
+                bb = ang - xf[2]
+                sb = math.sin(bb)
+                cb = math.cos(bb)
+                b_dot = -lr - 2.0 * xf[5]
+                Ax = lax + d_ab * (lrd * sb + lr * b_dot * cb)
+                Ay = lay + d_ab * (lrd * cb - lr * b_dot * sb)
+                Vx, Vy = Gx, Gy
         du, nux, nuy, lam = avoidance(k, t, x, p, Vcx, Vcy, ex, ey)
         ex1 = ex2 = ex3 = ex4 = ex5 = ex6 = ex7 = ex8 = ex9 = ex10 = ex11 = 0.0
         if law == LAW_BS:
@@ -351,6 +368,7 @@ def formation_loop(
     failures: dict | None = None,
     follower_model: str = "thesis",
     printed_angle: bool = False,
+    printed_everywhere: bool = False,
     params: VehicleParams = INFANTE,
     limits: ActuatorLimits | None = None,
     current: Current | None = None,
@@ -375,7 +393,10 @@ def formation_loop(
     failures : {follower id: failure time [s]}: thrust and rudder 0 from then on
     follower_model : "thesis": (4.6)-(4.8), no rudder force in sway (default); "full": the
         vehicle model (3.2)-(3.4) with it. The law is designed on the thesis's model either way.
-    printed_angle : use the printed angle of (4.17)-(4.20) in the guidance (errata 12 demo)
+    printed_angle : use the printed angle of (4.17)-(4.20) in the guidance velocity (errata 12
+        demo); alone a hybrid (module docstring)
+    printed_everywhere : with printed_angle, use the printed velocity in every term of the law
+        and its exact rate for the acceleration: the law exactly as printed
     params, limits, current : vehicle (all vehicles alike, sec. 4.3), actuator limits (chapter
         3's defaults), current
 
@@ -398,6 +419,9 @@ def formation_loop(
     if not isinstance(avoidance, Avoidance):
         raise TypeError(f"avoidance must be an Avoidance, got {type(avoidance).__name__}")
     validate.flag("printed_angle", printed_angle)
+    validate.flag("printed_everywhere", printed_everywhere)
+    if printed_everywhere and not printed_angle:
+        raise ValueError("printed_everywhere=True needs printed_angle=True")
     rc = avoidance.clearance_for(formation)
     dmin = formation.min_slot_distance()
     if avoidance.enabled and not (avoidance.safety_radius < rc < dmin):
@@ -453,7 +477,7 @@ def formation_loop(
             "law": LAW_BS if law == "backstepping" else LAW_FUZZY,
             "leader_kind": LEADER_CORRECTED if leader == "corrected" else LEADER_VIRTUAL,
             "n_leader_states": nxl,
-            "printed": 1.0 if printed_angle else 0.0,
+            "printed": (2.0 if printed_everywhere else 1.0) if printed_angle else 0.0,
         },
         leader=lpart,
         plant=models.plant_parameters(fparams, limits, current),
@@ -496,6 +520,7 @@ def formation_loop(
         failure_times=tfail,
         follower_model=follower_model,
         printed_angle=printed_angle,
+        printed_everywhere=printed_everywhere,
         params=params,
         limits=ActuatorLimits() if limits is None else limits,
         current=Current() if current is None else current,
@@ -551,7 +576,9 @@ class FormationSpec:
     follower_model : str
         "thesis" or "full".
     printed_angle : bool
-        Whether the printed angle of (4.17)-(4.20) is used.
+        Whether the printed angle of (4.17)-(4.20) is used (in the guidance velocity).
+    printed_everywhere : bool
+        Whether it is used in every term of the law (the law exactly as printed).
     params : VehicleParams
         The vehicle (all alike).
     limits : ActuatorLimits
@@ -577,6 +604,7 @@ class FormationSpec:
     failure_times: np.ndarray
     follower_model: str
     printed_angle: bool
+    printed_everywhere: bool
     params: VehicleParams
     limits: ActuatorLimits
     current: Current
