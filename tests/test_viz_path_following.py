@@ -225,3 +225,31 @@ def test_message_figure():
     fig = vpf.message_figure("theta_a must be in (0, pi/2] rad", title="Invalid")
     assert fig.axes[0].texts[0].get_text().startswith("theta_a")
     plt.close(fig)
+
+
+def _cmap(law, outcome):
+    from auvlib.guidance_study import ConvergenceMap
+
+    out = np.asarray(outcome)
+    tr = np.where(out == 0, 100.0, np.inf)
+    kd, tau = np.array([0.05, 0.1]), np.array([0.0, 10.0, 50.0])
+    return ConvergenceMap(
+        law, "circle R=50 outside", "rudder 0.4 rad", 0.785, kd, tau, out, tr, 600.0
+    )
+
+
+def test_convergence_map_draws_one_panel_per_law_and_labels_converged_cells():
+    maps = [_cmap("corrected", [[0, 0, 0], [0, 1, 2]]), _cmap("baseline", [[2, 2, 3], [4, 4, 0]])]
+    fig = vpf.plot_convergence_map(maps, ncols=3)
+    panels = [a for a in fig.axes if a.axison]
+    assert len(panels) == 2
+    assert panels[0].get_title().startswith("corrected\n67 % of cells converge")
+    # a reaching-time label in every converged cell, none elsewhere
+    assert [len(a.texts) for a in panels] == [4, 1]
+    assert "rudder 0.4 rad" in fig._suptitle.get_text() and "45 deg" in fig._suptitle.get_text()
+    assert len(fig.legends[0].get_texts()) == 5
+    plt.close(fig)
+    with pytest.raises(ValueError, match="at least one"):
+        vpf.plot_convergence_map([])
+    with pytest.raises(ValueError, match="ncols"):
+        vpf.plot_convergence_map(maps, ncols=0)
