@@ -351,9 +351,9 @@ def run_study(
     t_final, sample_dt, max_steps = _check_run(t_final, sample_dt, max_steps)
     scenarios = pf.acceptance_scenarios() if scenarios is None else list(scenarios)
     limits = LIMITS if limits is None else dict(limits)
-    settings = list(settings)
-    if not settings or not scenarios or not limits:
-        raise ValueError("settings, scenarios and limits must each hold at least one entry")
+    settings, laws = list(settings), list(laws)
+    if not laws or not settings or not scenarios or not limits:
+        raise ValueError("laws, settings, scenarios and limits must each hold at least one entry")
     combos = [(s, ln, lim) for s in settings for ln, lim in limits.items()]
     rows = []
     for law in laws:
