@@ -12,6 +12,7 @@ parts:
   - caption: 3. Path following
     chapters:
       - file: notebooks/03_path_following
+      - file: notebooks/03c_proof_closure
       - file: notebooks/03b_robustness
       - file: notebooks/03_exercises
   - caption: 4. Formation control
@@ -73,6 +74,7 @@ parts:
           - file: book/api/auvlib/control/los_law
           - file: book/api/auvlib/derivations
           - file: book/api/auvlib/derivations/path_following
+          - file: book/api/auvlib/derivations/proof_closure
           - file: book/api/auvlib/derivations/current
           - file: book/api/auvlib/metrics
           - file: book/api/auvlib/roa
@@ -97,10 +99,13 @@ parts:
           - file: book/api/auvlib/sixdof/params
           - file: book/api/auvlib/sixdof/vehicles
           - file: book/api/auvlib/sixdof/model
+          - file: book/api/auvlib/sixdof/energy
           - file: book/api/auvlib/sixdof/open_loop
           - file: book/api/auvlib/sixdof/checks
           - file: book/api/auvlib/maneuvers6
           - file: book/api/auvlib/control/autopilot6
+          - file: book/api/auvlib/control/autopilot6_settings
+          - file: book/api/auvlib/control/depth_hold6
           - file: book/api/auvlib/control/path_following_6dof
           - file: book/api/auvlib/derivations/depth
           - file: book/api/auvlib/hardware
@@ -127,6 +132,7 @@ parts:
           - file: book/api/auvlib/navigation/monte_carlo
           - file: book/api/auvlib/viz/navigation
           - file: book/api/auvlib/x3d
+          - file: book/api/auvlib/x3d_frames
           - file: book/api/auvlib/viz/scene3d
           - file: book/api/auvlib/viz/x3d_player
           - file: book/api/auvlib/viz/paths
