@@ -79,6 +79,8 @@ class BaselineGains:
     gamma : cross-term weight [1/(m s)] >= 0
     T_f : time constant of the first-order filter giving d(r_d)/dt (dynamic surface) [s] > 0
     u_min : speed guard [m/s] > 0
+    tau : start-up ramp of the approach angle, alpha = -(1 - exp(-t/tau)) theta_a
+        tanh(k_delta y_e) as in (3.17) [s], >= 0; default 0: no ramp (the form of [1])
     """
 
     u_d: float = 1.0
@@ -91,6 +93,7 @@ class BaselineGains:
     gamma: float = 0.0
     T_f: float = 1.0
     u_min: float = 0.1
+    tau: float = 0.0
 
     def __post_init__(self):
         units = {
@@ -106,6 +109,7 @@ class BaselineGains:
         for n, unit in units.items():
             object.__setattr__(self, n, validate.positive(n, getattr(self, n), unit))
         object.__setattr__(self, "gamma", validate.nonnegative("gamma", self.gamma, "1/(m s)"))
+        object.__setattr__(self, "tau", validate.nonnegative("tau", self.tau, "s"))
         object.__setattr__(
             self,
             "theta_a",

@@ -53,7 +53,15 @@ from .corrected_law import CorrectedGains
 from .current_law import CurrentGains
 from .guidance import I_LAW, IKR, IKS, IS
 from .los_law import LOSGains
-from .printed_law import FIXES, ThesisGains, filtered_differentiator, hp_filter_339
+from .printed_law import (
+    FIX_NAMES,
+    FIX_REPAIRS,
+    FIXES,
+    ThesisGains,
+    filtered_differentiator,
+    fix_bits,
+    hp_filter_339,
+)
 
 __all__ = [
     "ThesisGains",
@@ -63,6 +71,8 @@ __all__ = [
     "LOSGains",
     "GAINS",
     "FIXES",
+    "FIX_NAMES",
+    "FIX_REPAIRS",
     "LAWS",
     "LAW_NAMES",
     "STATE_NAMES",
@@ -175,7 +185,7 @@ class PathFollowingSpec:
     current : Current
         Constant ocean current (kinematic, :mod:`auvlib.models`).
     fixes : tuple of str
-        Errata repaired in the printed law (names of :data:`FIXES`).
+        Errata repaired in the printed law (names of :data:`FIX_NAMES`, as given).
     water : RealWater or None
         Model error, time-varying current and measurement noise (:mod:`auvlib.disturbances`).
     """
@@ -217,9 +227,7 @@ def _loop(
     if water is not None and water.model_error is not None:
         plant_params = water.model_error.plant(params)
         eta = water.model_error.thrust_efficiency
-    bits = 0
-    for f in fixes:
-        bits |= FIXES[f]
+    bits = fix_bits(fixes)
     dist = pack_disturbances(
         None if water is None else water.disturbances, 1.0 if water is None else water.horizon
     )
@@ -279,7 +287,9 @@ def thesis_as_printed(
     current : Current or None
         Ocean current (default none).
     fixes : sequence of str
-        Names from :data:`FIXES` ("F3", "F5_F6", "gain_law") to repair those errata only.
+        Names from :data:`FIX_NAMES` to repair those errata only: "F3", "F5_F6", "gain_law"
+        (:data:`FIXES`), "F5" or "F6" alone, or the equation numbers "3.22" (= F3), "3.30"
+        (= F5 and F6), "3.40" (= gain_law); :data:`FIX_REPAIRS` says what each repairs.
     law_params : VehicleParams or None
         The vehicle the law believes it controls (default ``params``).
 
@@ -292,11 +302,8 @@ def thesis_as_printed(
     ClosedLoop
         States :data:`STATE_NAMES` ["thesis"] (h_1, h_2: the filter states).
     """
-    if isinstance(fixes, str):
-        raise TypeError(f"fixes must be a sequence of names from {tuple(FIXES)}, got {fixes!r}")
+    fix_bits(fixes)  # validates: a sequence of names from FIX_NAMES
     fixes = tuple(fixes)
-    for f in fixes:
-        validate.choice("fixes", f, tuple(FIXES))
     gains = ThesisGains() if gains is None else gains
     return _loop("thesis", gains, path, params, limits, current, law_params, fixes, water)
 

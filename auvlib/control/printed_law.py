@@ -9,7 +9,8 @@
 - gains by (3.40) as printed (line 1 decays K_ue, line 4 integrates s^2), from sec. 3.7's
   zeros; beta by (3.41) (the (3.24) form has an undefined Y_udot, errata 2).
 
-``fixes`` repairs chosen errata one at a time (:data:`FIXES`); the builder is
+``fixes`` repairs chosen errata one at a time (:data:`FIXES`; :data:`FIX_NAMES` adds F5 and F6
+alone and the equation numbers 3.22, 3.30, 3.40); F1-F9 are recorded as signals; the builder is
 :func:`auvlib.control.path_following.thesis_as_printed`. Law states: h_1, h_2 (the (3.39) filter).
 """
 
@@ -47,13 +48,19 @@ from .guidance import (
 __all__ = [
     "ThesisGains",
     "FIX_F3",
+    "FIX_F5",
+    "FIX_F6",
     "FIX_F5_F6",
     "FIX_GAIN_LAW",
     "FIXES",
+    "FIX_NAMES",
+    "FIX_REPAIRS",
+    "fix_bits",
     "BLOCK",
     "LAYOUT",
     "STATES",
     "SIGNALS",
+    "F_NAMES",
     "ThesisOut",
     "thesis_law",
     "rhs",
@@ -134,9 +141,55 @@ class ThesisGains:
 
 # Bits of the ``fixes`` field: which errata to repair.
 FIX_F3 = 1  # errata 5: F3 = v / (beta U^2 (m - X_udot))
-FIX_F5_F6 = 2  # errata 6: F5 = (m+X_vr)/(m-X_udot) v F2, F6 with X_uu u^2/(m - X_udot)
+FIX_F5 = 2  # errata 6, first half: F5 = (m+X_vr)/(m-X_udot) v F2
 FIX_GAIN_LAW = 4  # errata 8: (3.40) line 1 decays K_psi, line 4 uses x_e^2
+FIX_F6 = 8  # errata 6, second half: F6 with X_uu u^2/(m - X_udot)
+FIX_F5_F6 = FIX_F5 | FIX_F6  # errata 6 whole: both of (3.30)'s slips
+#: The three errata fixes (what the notebooks' variants table combines).
 FIXES = {"F3": FIX_F3, "F5_F6": FIX_F5_F6, "gain_law": FIX_GAIN_LAW}
+#: Every accepted fix name: the errata names of :data:`FIXES`, F5 and F6 alone, and the
+#: equation numbers where each slip is printed ("3.22": F3 under (3.22); "3.30": F5 and F6
+#: under (3.30); "3.40": the gain law).
+FIX_NAMES = {
+    **FIXES,
+    "F5": FIX_F5,
+    "F6": FIX_F6,
+    "3.22": FIX_F3,
+    "3.30": FIX_F5_F6,
+    "3.40": FIX_GAIN_LAW,
+}
+#: What each fix name repairs (one line each, for the CLI and the tables).
+FIX_REPAIRS = {
+    "F3": "errata 5: F3 of (3.22) reads v / (beta U^2 (m - X_udot)) (the parentheses)",
+    "F5": "errata 6: F5 of (3.30) reads (m + X_vr)/(m - X_udot) v F2 (the factor v F2)",
+    "F6": "errata 6: F6 of (3.30) has X_uu u^2/(m - X_udot) (the factor u^2)",
+    "F5_F6": "errata 6: F5 of (3.30) gets its factor v F2 and F6 its factor u^2",
+    "gain_law": "errata 8: (3.40) line 1 leaks K_psi (not K_ue), line 4 integrates x_e^2 (not s^2)",
+}
+FIX_REPAIRS.update({"3.22": FIX_REPAIRS["F3"], "3.30": FIX_REPAIRS["F5_F6"]})
+FIX_REPAIRS["3.40"] = FIX_REPAIRS["gain_law"]
+
+
+def fix_bits(names) -> int:
+    """The ``fixes`` bit field of a sequence of fix names (:data:`FIX_NAMES`).
+
+    Parameters
+    ----------
+    names : sequence of str
+        Names from :data:`FIX_NAMES`, e.g. ("3.30", "3.40") or ("F3", "F5_F6").
+
+    Returns
+    -------
+    int
+        The OR of their bits (0 for none).
+    """
+    if isinstance(names, str):
+        raise TypeError(f"fixes must be a sequence of names from {tuple(FIX_NAMES)}, got {names!r}")
+    bits = 0
+    for n in names:
+        bits |= FIX_NAMES[validate.choice("fixes", n, tuple(FIX_NAMES))]
+    return bits
+
 
 #: The printed law's own block.
 BLOCK = Block(
@@ -154,7 +207,10 @@ LAYOUT = layout_for("thesis", BLOCK)
 _L = BLOCK.at(LAW0)
 
 STATES = COMMON_STATES + ("h_1", "h_2")
-SIGNALS = COMMON_SIGNALS + ("alpha_r_dot", "alpha_r_322", "det")
+#: F1..F9 are the printed (or, with ``fixes``, repaired) coefficients of (3.22), (3.30) and
+#: (3.36), recorded so that each can be checked on its own.
+F_NAMES = ("F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9")
+SIGNALS = COMMON_SIGNALS + ("alpha_r_dot", "alpha_r_322", "det") + F_NAMES
 _S = slots("thesis", SIGNALS)
 
 #: What :func:`thesis_law` returns.
@@ -179,7 +235,8 @@ ThesisOut = namedtuple(
         "det",
         "c_c",
         "alpha_dot",
-    ),
+    )
+    + F_NAMES,
 )
 
 
@@ -251,12 +308,14 @@ def thesis_law(t, x, p, out):
     else:
         F3 = v / (bU2 * m - X_udot)  # as printed: v / (beta U^2 m - X_udot)
     F4 = 1.0 / m_u + a_vr * v * F3
-    if fixes & FIX_F5_F6:
+    if fixes & FIX_F5:
         F5 = a_vr * v * F2
+    else:
+        F5 = a_vr  # as printed: (m + X_vr)/(m - X_udot)
+    if fixes & FIX_F6:
         F6 = -K_u * u_e - X_uu / m_u * u * u - a_vr * v * F1
     else:
-        F5 = a_vr
-        F6 = -K_u * u_e - X_uu / m_u - a_vr * v * F1
+        F6 = -K_u * u_e - X_uu / m_u - a_vr * v * F1  # as printed: X_uu/(m - X_udot), no u^2
     n_r = N_rr / I_r * abs(r) + N_ur / I_r * u
     F7 = F3 * n_r - K_r * F3
     F8 = N_uudr * u * u / I_r + F2 * n_r - K_r * F2
@@ -317,6 +376,15 @@ def thesis_law(t, x, p, out):
         det,
         c_c,
         alpha_dot,
+        F1,
+        F2,
+        F3,
+        F4,
+        F5,
+        F6,
+        F7,
+        F8,
+        F9,
     )
 
 
@@ -362,6 +430,15 @@ def signals(t, x, p, out):
     out[_S.alpha_r_dot] = r.alpha_r_dot
     out[_S.alpha_r_322] = r.alpha_r_322
     out[_S.det] = r.det
+    out[_S.F1] = r.F1
+    out[_S.F2] = r.F2
+    out[_S.F3] = r.F3
+    out[_S.F4] = r.F4
+    out[_S.F5] = r.F5
+    out[_S.F6] = r.F6
+    out[_S.F7] = r.F7
+    out[_S.F8] = r.F8
+    out[_S.F9] = r.F9
 
 
 def hp_filter_339(a1: float = 8.85, a2: float = 39.47):
