@@ -20,6 +20,7 @@ compiled passes.
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -27,6 +28,7 @@ from typing import Any
 import numpy as np
 from numba import prange
 
+from ._jit import jit
 from .sim import ClosedLoop, clone_kernel, clone_tag, kernels_for
 
 __all__ = [
@@ -76,9 +78,17 @@ def sample_box(lo, hi, n: int, seed: int = 0) -> np.ndarray:
         raise ValueError(f"n must be an integer >= 1, got {n!r}")
     rng = np.random.default_rng(seed)
     out = rng.random((int(n), lo.size))
-    out *= hi - lo  # in place: 10^6 x 16 states without temporaries
-    out += lo
+    _scale_rows(out, lo, hi - lo)
     return out
+
+
+@jit(parallel=True)
+def _scale_rows(out, lo, width):
+    # out = lo + out * width in place, in one parallel pass (numpy's `out *= width; out += lo`
+    # takes two serial passes over 10^6 x 16 states; the same two roundings, the same numbers)
+    for i in prange(out.shape[0]):
+        for j in range(out.shape[1]):
+            out[i, j] = out[i, j] * width[j] + lo[j]
 
 
 # --------------------------------------------------------------------------------------------
@@ -87,6 +97,13 @@ def sample_box(lo, hi, n: int, seed: int = 0) -> np.ndarray:
 
 SIGNALS = None  # bound per closed loop by _select_kernel / _rate_kernel
 RHS = None
+FUSED = None
+USE_FUSED = False
+
+
+@jit()
+def _no_fused(t, x, p, dx, out):  # the FUSED of a loop without rhs_signals (never called)
+    pass
 
 
 def _select_template(t, X, P, cols, nsig):
@@ -119,10 +136,13 @@ def _select_kernel(signals):
 def _rate_template(t, X, P, h, cols, nsig):
     # For each row x: F = f(t, x); the selected quantities at (t, x), (t + h, x + h F) and
     # (t - h, x - h F). cols[j] >= 0 is a signal index, cols[j] < 0 the state -cols[j] - 1.
-    # Rows are processed in chunks so the scratch arrays are allocated once per chunk.
+    # Rows are processed in chunks so the scratch arrays are allocated once per chunk. With
+    # FUSED (a law's rhs_signals) f and the signals at x come from one evaluation of the law
+    # instead of two: 3 law evaluations per state instead of 4, bit for bit the same numbers.
+    # out is (3, k, N), so each returned column is contiguous for the numpy that follows.
     N, nx = X.shape
     k = cols.shape[0]
-    out = np.empty((3, N, k))
+    out = np.empty((3, k, N))
     n_chunks = min(N, 64)
     size = (N + n_chunks - 1) // n_chunks
     for c in prange(n_chunks):
@@ -131,31 +151,51 @@ def _rate_template(t, X, P, h, cols, nsig):
         buf = np.empty(max(nsig, nx))
         for i in range(c * size, min(N, (c + 1) * size)):
             p = P[i] if P.shape[0] > 1 else P[0]
-            RHS(t, X[i], p, F)
-            for q in range(3):
-                sgn = 0.0 if q == 0 else (1.0 if q == 1 else -1.0)
+            x = X[i]
+            if USE_FUSED:
+                FUSED(t, x, p, F, buf)
+            else:
+                RHS(t, x, p, F)
+                SIGNALS(t, x, p, buf)
+            for j in range(k):
+                cj = cols[j]
+                out[0, j, i] = buf[cj] if cj >= 0 else x[-cj - 1]
+            for q in range(1, 3):
+                sgn = 1.0 if q == 1 else -1.0
                 for j in range(nx):
-                    xs[j] = X[i, j] + sgn * h * F[j]
+                    xs[j] = x[j] + sgn * h * F[j]
                 SIGNALS(t + sgn * h, xs, p, buf)
                 for j in range(k):
                     cj = cols[j]
-                    out[q, i, j] = buf[cj] if cj >= 0 else xs[-cj - 1]
+                    out[q, j, i] = buf[cj] if cj >= 0 else xs[-cj - 1]
     return out
 
 
 _RATE: dict = {}
 
 
-def _rate_kernel(rhs, signals):
-    key = (rhs, signals)
+def _fused_for(rhs, signals):
+    """The ``rhs_signals(t, x, p, dx, out)`` of the module that defines this rhs/signals pair
+    (the path-following laws), or None."""
+    py = getattr(rhs, "py_func", None)
+    mod = sys.modules.get(getattr(py, "__module__", ""), None)
+    fused = getattr(mod, "rhs_signals", None)
+    if fused is None or getattr(mod, "rhs", None) is not rhs:
+        return None
+    return fused if getattr(mod, "signals", None) is signals else None
+
+
+def _rate_kernel(rhs, signals, fuse=True):
+    # fuse=False: the rhs and the signals evaluated separately at x (the reference of
+    # benchmarks/bench_lyapunov.py)
+    key = (rhs, signals, fuse)
     if key in _RATE:
         return _RATE[key]
-    k = clone_kernel(
-        _rate_template,
-        {"RHS": rhs, "SIGNALS": signals},
-        f"_rate__{clone_tag(rhs)}",
-        parallel=True,
-    )
+    fused = _fused_for(rhs, signals) if fuse else None
+    bound = {"RHS": rhs, "SIGNALS": signals, "USE_FUSED": fused is not None}
+    bound["FUSED"] = fused if fused is not None else _no_fused
+    tag = clone_tag(rhs) + ("" if fused is None else "_fused")
+    k = clone_kernel(_rate_template, bound, f"_rate__{tag}", parallel=True)
     _RATE[key] = k
     return k
 
@@ -192,7 +232,7 @@ def loop_rate_data(loop: ClosedLoop, names) -> Callable:
 
     def d(t, X, h):
         out = kern(float(t), np.ascontiguousarray(X, dtype=float), P, float(h), cols, nsig)
-        return tuple({n: out[q, :, j] for j, n in enumerate(names)} for q in range(3))
+        return tuple({n: out[q, j] for j, n in enumerate(names)} for q in range(3))
 
     return d
 

@@ -51,6 +51,7 @@ __all__ = [
     "baseline_law",
     "rhs",
     "signals",
+    "rhs_signals",
     "KERNEL",
 ]
 
@@ -255,6 +256,16 @@ def rhs(t, x, p, dx):
 
 
 @jit()
+def _write_signals(out, r, x, p):
+    """Write every :data:`SIGNALS` entry from the law's returned tuple, the state and the
+    parameters (the applied commands are the saturated ones)."""
+    T, dr = models.saturate(r.T_cmd, r.delta_r_cmd, p, PL0)
+    common_out(out, T, dr, r, x)
+    out[_S.r_d] = r.r_d
+    out[_S.beta_u] = r.beta_u
+
+
+@jit()
 def signals(t, x, p, out):
     """The compiled :data:`SIGNALS` of the baseline's closed loop.
 
@@ -270,12 +281,31 @@ def signals(t, x, p, out):
         Output: one entry per name of :data:`SIGNALS`, in that order (SI units).
     """
     # out doubles as the scratch for the law-state derivatives (slots 6-11), all of which
-    # common_out overwrites below: no allocation per sample.
-    r = baseline_law(t, x, p, out)
-    T, dr = models.saturate(r.T_cmd, r.delta_r_cmd, p, PL0)
-    common_out(out, T, dr, r, x)
-    out[_S.r_d] = r.r_d
-    out[_S.beta_u] = r.beta_u
+    # _write_signals overwrites: no allocation per sample.
+    _write_signals(out, baseline_law(t, x, p, out), x, p)
+
+
+@jit()
+def rhs_signals(t, x, p, dx, out):
+    """:func:`rhs` and :func:`signals` at one state from one evaluation of the law (what
+    :mod:`auvlib.lyapunov` uses at the centre of its central difference).
+
+    Parameters
+    ----------
+    t : float
+        Time [s].
+    x : numpy.ndarray
+        Augmented state, :data:`STATES` order.
+    p : numpy.ndarray
+        Parameter vector of :data:`LAYOUT`.
+    dx : numpy.ndarray
+        Output: d/dt of every state, as :func:`rhs` writes it.
+    out : numpy.ndarray
+        Output: the :data:`SIGNALS`, as :func:`signals` writes them.
+    """
+    r = baseline_law(t, x, p, dx)
+    models.plant_rhs(x, r.T_cmd, r.delta_r_cmd, p, PL0, dx)
+    _write_signals(out, r, x, p)
 
 
 assert len(SIGNALS) >= len(STATES)  # the signals' out doubles as derivative scratch

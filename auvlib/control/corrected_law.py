@@ -78,6 +78,7 @@ __all__ = [
     "corrected_law",
     "rhs",
     "signals",
+    "rhs_signals",
     "KERNEL",
 ]
 
@@ -404,6 +405,22 @@ def rhs(t, x, p, dx):
 
 
 @jit()
+def _write_signals(out, r, x):
+    """Write every :data:`SIGNALS` entry from the law's returned tuple and the state."""
+    common_out(out, r.T, r.delta_r, r, x)
+    out[_S.r_c] = x[I_LAW]
+    out[_S.r_c_dot] = x[I_LAW + 1]
+    out[_S.xi_1] = x[I_LAW + 2]
+    out[_S.xi_2] = x[I_LAW + 3]
+    out[_S.beta_u] = r.beta_u
+    out[_S.z1_bar] = r.z1_bar
+    out[_S.z2_bar] = r.z2_bar
+    out[_S.cross] = r.cross
+    out[_S.r_0] = r.r_0
+    out[_S.delta_r_f] = x[I_LAW + 4]
+
+
+@jit()
 def signals(t, x, p, out):
     """The compiled :data:`SIGNALS` of the corrected law's closed loop.
 
@@ -419,19 +436,31 @@ def signals(t, x, p, out):
         Output: one entry per name of :data:`SIGNALS`, in that order (SI units).
     """
     # out doubles as the scratch for the law-state derivatives (slots 6-15), all of which
-    # common_out overwrites below: no allocation per sample.
-    r = corrected_law(t, x, p, out)
-    common_out(out, r.T, r.delta_r, r, x)
-    out[_S.r_c] = x[I_LAW]
-    out[_S.r_c_dot] = x[I_LAW + 1]
-    out[_S.xi_1] = x[I_LAW + 2]
-    out[_S.xi_2] = x[I_LAW + 3]
-    out[_S.beta_u] = r.beta_u
-    out[_S.z1_bar] = r.z1_bar
-    out[_S.z2_bar] = r.z2_bar
-    out[_S.cross] = r.cross
-    out[_S.r_0] = r.r_0
-    out[_S.delta_r_f] = x[I_LAW + 4]
+    # _write_signals overwrites: no allocation per sample.
+    _write_signals(out, corrected_law(t, x, p, out), x)
+
+
+@jit()
+def rhs_signals(t, x, p, dx, out):
+    """:func:`rhs` and :func:`signals` at one state from one evaluation of the law (what
+    :mod:`auvlib.lyapunov` uses at the centre of its central difference).
+
+    Parameters
+    ----------
+    t : float
+        Time [s].
+    x : numpy.ndarray
+        Augmented state, :data:`STATES` order.
+    p : numpy.ndarray
+        Parameter vector of :data:`LAYOUT`.
+    dx : numpy.ndarray
+        Output: d/dt of every state, as :func:`rhs` writes it.
+    out : numpy.ndarray
+        Output: the :data:`SIGNALS`, as :func:`signals` writes them.
+    """
+    r = corrected_law(t, x, p, dx)
+    models.plant_rhs(x, r.T, r.delta_r, p, PL0, dx)
+    _write_signals(out, r, x)
 
 
 assert len(SIGNALS) >= len(STATES)  # the signals' out doubles as derivative scratch

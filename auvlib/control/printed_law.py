@@ -65,6 +65,7 @@ __all__ = [
     "thesis_law",
     "rhs",
     "signals",
+    "rhs_signals",
     "hp_filter_339",
     "filtered_differentiator",
     "check_rates",
@@ -408,6 +409,26 @@ def rhs(t, x, p, dx):
 
 
 @jit()
+def _write_signals(out, r, x, p):
+    """Write every :data:`SIGNALS` entry from the law's returned tuple, the state and the
+    parameters (the applied commands are the saturated ones)."""
+    T, dr = models.saturate(r.T_cmd, r.delta_r_cmd, p, PL0)
+    common_out(out, T, dr, r, x)
+    out[_S.alpha_r_dot] = r.alpha_r_dot
+    out[_S.alpha_r_322] = r.alpha_r_322
+    out[_S.det] = r.det
+    out[_S.F1] = r.F1
+    out[_S.F2] = r.F2
+    out[_S.F3] = r.F3
+    out[_S.F4] = r.F4
+    out[_S.F5] = r.F5
+    out[_S.F6] = r.F6
+    out[_S.F7] = r.F7
+    out[_S.F8] = r.F8
+    out[_S.F9] = r.F9
+
+
+@jit()
 def signals(t, x, p, out):
     """The compiled :data:`SIGNALS` of the printed law's closed loop.
 
@@ -423,22 +444,31 @@ def signals(t, x, p, out):
         Output: one entry per name of :data:`SIGNALS`, in that order (SI units).
     """
     # out doubles as the scratch for the law-state derivatives (slots 6-12), all of which
-    # common_out overwrites below: no allocation per sample.
-    r = thesis_law(t, x, p, out)
-    T, dr = models.saturate(r.T_cmd, r.delta_r_cmd, p, PL0)
-    common_out(out, T, dr, r, x)
-    out[_S.alpha_r_dot] = r.alpha_r_dot
-    out[_S.alpha_r_322] = r.alpha_r_322
-    out[_S.det] = r.det
-    out[_S.F1] = r.F1
-    out[_S.F2] = r.F2
-    out[_S.F3] = r.F3
-    out[_S.F4] = r.F4
-    out[_S.F5] = r.F5
-    out[_S.F6] = r.F6
-    out[_S.F7] = r.F7
-    out[_S.F8] = r.F8
-    out[_S.F9] = r.F9
+    # _write_signals overwrites: no allocation per sample.
+    _write_signals(out, thesis_law(t, x, p, out), x, p)
+
+
+@jit()
+def rhs_signals(t, x, p, dx, out):
+    """:func:`rhs` and :func:`signals` at one state from one evaluation of the law (what
+    :mod:`auvlib.lyapunov` uses at the centre of its central difference).
+
+    Parameters
+    ----------
+    t : float
+        Time [s].
+    x : numpy.ndarray
+        Augmented state, :data:`STATES` order.
+    p : numpy.ndarray
+        Parameter vector of :data:`LAYOUT`.
+    dx : numpy.ndarray
+        Output: d/dt of every state, as :func:`rhs` writes it.
+    out : numpy.ndarray
+        Output: the :data:`SIGNALS`, as :func:`signals` writes them.
+    """
+    r = thesis_law(t, x, p, dx)
+    models.plant_rhs(x, r.T_cmd, r.delta_r_cmd, p, PL0, dx)
+    _write_signals(out, r, x, p)
 
 
 def hp_filter_339(a1: float = 8.85, a2: float = 39.47):
