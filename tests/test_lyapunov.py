@@ -123,3 +123,42 @@ def test_verify_reports_a_printed_step_failing_and_the_corrected_one_passing():
     assert not bad.passed and good.passed
     assert bad.max_rel_error > 0.1 and good.max_rel_error < 1e-5
     assert ly.relative_error(np.array([1.0]), np.array([1.0]))[0] == 0.0
+
+
+@pytest.mark.parametrize("name", ["V4 corrected", "V3 F5 F6 fixed (3.31)"])
+def test_fused_kernel_gives_the_same_numbers_as_rhs_and_signals_apart(name):
+    # verify takes f and the signals at x from one evaluation of the law (rhs_signals)
+    step = dpf.derivation_steps()[name]
+    loop = step.loop
+    assert ly._fused_for(loop.rhs, loop.signals) is not None
+    X = ly.sample_box(step.lo, step.hi, 3000, seed=5)
+    cols = np.array([loop.signal_names.index(n) for n in ("psi_bar", "u_e", "T", "delta_r")])
+    P = np.atleast_2d(loop.params)
+    h = ly.default_step()
+    args = (step.t, X, P, h, cols, len(loop.signal_names))
+    fused = ly._rate_kernel(loop.rhs, loop.signals)(*args)
+    apart = ly._rate_kernel(loop.rhs, loop.signals, fuse=False)(*args)
+    assert np.array_equal(fused, apart, equal_nan=True)
+    # and the centre row is the loop's signals, the +- rows the signals at x +- h f
+    g = ly.loop_signals(loop, ["psi_bar"])(step.t, X)["psi_bar"]
+    assert np.array_equal(fused[0, 0], g)
+    F = ly.loop_field(loop)(step.t, X)
+    gp = ly.loop_signals(loop, ["u_e"])(step.t + h, X + h * F)["u_e"]
+    assert np.array_equal(fused[1, 1], gp)
+
+
+def test_no_fused_kernel_for_a_loop_without_one():
+    cur, cor, thesis = (pf.LAWS[k] for k in ("corrected-current", "corrected", "thesis"))
+    assert not hasattr(cur, "rhs_signals")
+    assert ly._fused_for(cur.rhs, cur.signals) is None
+    assert ly._fused_for(cor.rhs, thesis.signals) is None  # not a pair of one module
+    assert ly._fused_for(cor.rhs, cor.signals) is cor.rhs_signals
+
+
+def test_sample_box_scaling_matches_numpy():
+    lo, hi = np.array([-3.0, 0.5, 7.0]), np.array([2.0, 0.5, 9.5])
+    a = ly.sample_box(lo, hi, 10_001, seed=9)
+    b = np.random.default_rng(9).random((10_001, 3))
+    b *= hi - lo
+    b += lo
+    assert np.array_equal(a, b)
