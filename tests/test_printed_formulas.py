@@ -390,3 +390,6 @@ def test_gentle_guidance_makes_the_printed_law_with_3_30_and_3_40_fixed_converge
     res = simulate(loop, pf.initial_state(loop, START_OUT), 600.0)
     assert not res.diverged
     assert abs(res["y_e"][-1]) < 0.2 and np.abs(res["delta_r"]).max() <= 0.4 + 1e-12
+    # ... from this start only: from the circle's centre the same law still diverges
+    centre = simulate(loop, pf.initial_state(loop, pf.SECTION_3_7_STATE), 600.0)
+    assert centre.diverged
