@@ -40,8 +40,10 @@ X_uu, Y_vv, N_rr, N_vv = c.X_uu, c.Y_vv, c.N_rr, c.N_vv
 X_vr, Y_ur, N_ur, Y_uv, N_uv = c.X_vr, c.Y_ur, c.N_ur, c.Y_uv, c.N_uv
 Y_uudr, N_uudr = c.Y_uudr, c.N_uudr
 
-# (order of the gains in ThesisGains.sigma / alpha_gain: K_psi, K_u, K_r, K_s)
-GAINS = pf.ThesisGains()
+# (order of the gains in ThesisGains.sigma / alpha_gain: K_psi, K_u, K_r, K_s). Table 3.3 has
+# alpha_2 = alpha_3 and sigma_1 = sigma_3: distinct rates here, so that a line of (3.40) that
+# reads another line's rate cannot pass
+GAINS = pf.ThesisGains(sigma=(0.011, 0.043, 0.017, 0.029), alpha_gain=(0.023, 0.081, 0.067, 0.41))
 SIG, ALP = GAINS.sigma, GAINS.alpha_gain
 
 VARIANTS = {
