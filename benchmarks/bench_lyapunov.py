@@ -8,9 +8,10 @@
 sampled states: sampling, the compiled pass over x and x +- h f(x), V, W, the mask and the
 comparison, as the notebooks call it. Target: <= 1 s for 10^6 states on a 2-core machine.
 
-The reference is the same check with the right-hand side and the signals evaluated separately
-at x (four evaluations of the law per state, the kernel before issue 9); the current kernel
-takes both from one evaluation of the law (``rhs_signals``, three per state). The two give
+The reference is the check as it ran before issue 9: the right-hand side and the signals
+evaluated separately at x (four evaluations of the law per state) and the sample scaled by two
+numpy passes; the current kernel takes both from one evaluation of the law (``rhs_signals``,
+three per state) and scales the sample in one parallel pass. The two give
 bit-identical reports (checked here). Each figure is the median of ``--repeat`` runs after a
 warm-up (numba's compile or cache load excluded); the machines are shared and noisy, so compare
 the ratios of one run.
@@ -42,15 +43,23 @@ def median_time(f, repeat):
     return statistics.median(times), out
 
 
+def _two_pass_scale(out, lo, width):
+    # sample_box's scaling before issue 9: two serial numpy passes (the same numbers)
+    out *= width
+    out += lo
+
+
 class unfused:
-    """Within the block, verify uses the reference kernel (rhs and signals apart at x)."""
+    """Within the block, verify runs as before issue 9: the rhs and the signals evaluated
+    apart at x, the sample scaled by two numpy passes."""
 
     def __enter__(self):
-        self.orig = lyapunov._rate_kernel
-        lyapunov._rate_kernel = lambda rhs, signals: self.orig(rhs, signals, fuse=False)
+        self.orig = lyapunov._rate_kernel, lyapunov._scale_rows
+        lyapunov._rate_kernel = lambda rhs, signals: self.orig[0](rhs, signals, fuse=False)
+        lyapunov._scale_rows = _two_pass_scale
 
     def __exit__(self, *exc):
-        lyapunov._rate_kernel = self.orig
+        lyapunov._rate_kernel, lyapunov._scale_rows = self.orig
 
 
 def main(argv=None):
