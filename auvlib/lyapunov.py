@@ -564,13 +564,22 @@ def used_names(step: LyapunovStep, X, h) -> tuple:
 
 
 def _compare(num, claim, idx, n_total, sign, rtol, floor=None) -> RateCheck:
+    # |num| and |claim| computed once, and the masking skipped when every rate is finite (the
+    # usual case): the same numbers in fewer passes over 10^6 states
     finite = np.isfinite(num) & np.isfinite(claim)
-    err = np.where(finite, np.abs(num - claim), np.inf)
+    all_finite = bool(finite.all())
+    a_num, a_claim = np.abs(num), np.abs(claim)
+    err = np.abs(num - claim)
+    if not all_finite:
+        err = np.where(finite, err, np.inf)
     if floor is None:
-        med = float(np.median(np.abs(num[finite]))) if finite.any() else 0.0
+        med = float(np.median(a_num if all_finite else a_num[finite])) if finite.any() else 0.0
         floor = 1e-12 + 1e-6 * med
-    rel = np.where(finite, err / (np.abs(num) + np.abs(claim) + floor), np.inf)
-    tol_sign = 1e-9 + 1e-6 * (np.abs(num) + np.abs(claim))
+    scale = a_num + a_claim
+    rel = err / (scale + floor)
+    if not all_finite:
+        rel = np.where(finite, rel, np.inf)
+    tol_sign = 1e-9 + 1e-6 * scale
     if sign == "any":
         sf = nsf = 1.0
     elif sign == "negative":
