@@ -39,14 +39,18 @@ from .chapter3 import (
     SteadyTurn,
     check_beta_zero_crossing,
     check_error_rates,
+    check_rudder_command,
     check_steady_turn_rudder,
+    check_v4_rate,
     check_virtual_target_rate,
+    check_virtual_yaw_rate,
     steady_turn,
 )
 from .chapter4 import (
     check_desired_point,
     check_follower_speed,
     check_outer_follower_speed,
+    check_sideslip_rate,
     check_triangle_angles,
 )
 from .core import EXERCISES, TEXT_WIDTH, CheckResult, Exercise, exercises_of
@@ -99,10 +103,14 @@ __all__ = [
     "SteadyTurn",
     "steady_turn",
     "check_steady_turn_rudder",
+    "check_virtual_yaw_rate",
+    "check_rudder_command",
+    "check_v4_rate",
     "check_desired_point",
     "check_triangle_angles",
     "check_follower_speed",
     "check_outer_follower_speed",
+    "check_sideslip_rate",
     "check_myring_volume",
     "H2_DEPTH",
     "check_pressure_range",
