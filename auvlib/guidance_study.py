@@ -15,8 +15,8 @@ and reduces every run to the metrics of :func:`auvlib.metrics.path_following_met
 - Guidance (:data:`SETTINGS`): ``steep`` (the printed law's library default, theta_a = 0.5 rad,
   k_delta = 1 1/m, tau = 1 s), ``aggressive`` (theta_a = 45 deg, k_delta = 0.1 1/m, tau = 10 s),
   ``gentle`` (45 deg, 0.05 1/m, 50 s), ``slow`` (45 deg, 0.02 1/m, 50 s) and ``gentle 30 deg``
-  (the approach-angle variation). The baseline's gains have no ramp: its tau is written into the
-  shared guidance block of the parameter vector (the kernel reads it there for every law).
+  (the approach-angle variation). Every law takes the setting through its gains
+  (the baseline's ``tau`` included).
 - Limits (:data:`LIMITS`): ``unlimited`` and ``rudder 0.4 rad`` (the thrust limits of
   :class:`~auvlib.models.ActuatorLimits` with the latter).
 
@@ -36,7 +36,6 @@ import numpy as np
 
 from . import validate
 from .control import path_following as pf
-from .control.guidance import G
 from .metrics import path_following_metrics
 from .models import ActuatorLimits
 from .sim import simulate
@@ -190,10 +189,7 @@ def study_laws(printed=tuple(PRINTED_FIX_SETS)) -> list:
 
 def _gains(law: str, setting: GuidanceSetting):
     g = pf.default_gains(law)
-    kw = {"theta_a": setting.theta_a, "k_delta": setting.k_delta}
-    if law != "baseline":  # BaselineGains has no ramp: build_loop writes tau into the vector
-        kw["tau"] = setting.tau
-    return replace(g, **kw)
+    return replace(g, theta_a=setting.theta_a, k_delta=setting.k_delta, tau=setting.tau)
 
 
 def initial_gains(law: str) -> tuple:
@@ -237,12 +233,7 @@ def build_loop(law: StudyLaw, setting: GuidanceSetting, path, limits: ActuatorLi
     if not isinstance(setting, GuidanceSetting):
         raise TypeError(f"setting must be a GuidanceSetting, got {type(setting).__name__}")
     kw = {"fixes": law.fixes} if law.law == "thesis" else {}
-    loop = pf.build(law.law, path, _gains(law.law, setting), limits=limits, **kw)
-    if law.law == "baseline":
-        p = loop.params.copy()
-        p[G.tau] = setting.tau
-        loop = loop.with_params(p)
-    return loop
+    return pf.build(law.law, path, _gains(law.law, setting), limits=limits, **kw)
 
 
 @dataclass(frozen=True)
