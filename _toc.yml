@@ -56,6 +56,7 @@ parts:
           - file: book/api/auvlib/validate
           - file: book/api/auvlib/config
           - file: book/api/auvlib/sim
+          - file: book/api/auvlib/integrators
           - file: book/api/auvlib/open_loop
           - file: book/api/auvlib/maneuvers
           - file: book/api/auvlib/disturbances

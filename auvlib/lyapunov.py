@@ -29,7 +29,8 @@ import numpy as np
 from numba import prange
 
 from ._jit import jit
-from .sim import ClosedLoop, clone_kernel, clone_tag, kernels_for
+from .integrators import clone_kernel, clone_tag, kernels_for
+from .sim import ClosedLoop
 
 __all__ = [
     "SIGNS",
@@ -122,7 +123,7 @@ _SELECT: dict = {}
 
 def _select_kernel(signals):
     """Compile (or load from cache) the column-selecting evaluator for one signals function;
-    cloned per function like :func:`auvlib.sim.kernels_for` (with its source digest in the
+    cloned per function like :func:`auvlib.integrators.kernels_for` (with its source digest in the
     name, so an edit never loads a stale clone), so numba can cache it."""
     if signals in _SELECT:
         return _SELECT[signals]

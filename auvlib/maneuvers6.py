@@ -26,10 +26,11 @@ from scipy.integrate import solve_ivp
 
 from . import validate
 from .control import depth_hold6 as dh
+from .integrators import kernels_for
 from .maneuvers import zigzag
 from .models import ActuatorLimits
 from .open_loop import open_loop
-from .sim import SimResult, kernels_for, simulate
+from .sim import SimResult, simulate
 from .sixdof.open_loop import initial_state, open_loop6
 from .sixdof.params import SixDofParams
 

@@ -3,7 +3,7 @@ measurement errors of :mod:`auvlib.disturbances`, driving a plant that also feel
 time-varying current of the loop's ``dist`` part.
 
 One template right-hand side and one template signals function are cloned per law with the
-law's kernel built in (the pattern of :func:`auvlib.sim.kernels_for`, so numba caches each
+law's kernel built in (the pattern of :func:`auvlib.integrators.kernels_for`, so numba caches each
 clone): :func:`kernels`. The law computes its commands and its own states' rates from the
 measured state; the plant integrates the true one. The signals are what the law saw (its
 errors x_e, y_e, ...), while the states are the truth: the metrics measure the true cross-track
@@ -15,7 +15,7 @@ from __future__ import annotations
 from .. import models
 from .._jit import jit
 from ..disturbances import current_at, noise_at
-from ..sim import clone_kernel, clone_tag
+from ..integrators import clone_kernel, clone_tag
 from .guidance import PL0, H
 
 __all__ = ["measured", "kernels"]

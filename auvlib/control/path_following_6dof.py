@@ -29,9 +29,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import models, paths, validate
+from ..integrators import clone_kernel, clone_tag
 from ..layout import Block, Field, Layout, Part
 from ..models import ActuatorLimits, Current
-from ..sim import ClosedLoop, clone_kernel, clone_tag
+from ..sim import ClosedLoop
 from ..sixdof import model
 from ..sixdof.model import PLANT6
 from ..sixdof.params import SixDofParams
@@ -208,7 +209,7 @@ _KERNELS: dict = {}
 
 def kernels_of(law: str):
     """The compiled (rhs, signals) of one law on the 6-DOF plant (cloned once per law with the
-    law's kernels bound, like :func:`auvlib.sim.kernels_for`, so numba caches them).
+    law's kernels bound, like :func:`auvlib.integrators.kernels_for`, so numba caches them).
 
     Parameters
     ----------
