@@ -55,7 +55,7 @@ def test_a_start_opposite_to_the_path_does_not_chatter():
 def test_gains_validation():
     with pytest.raises(ValueError, match="gamma must be in"):
         pf.CurrentGains(gamma=0.0)
-    with pytest.raises(ValueError, match="V_max must be in"):
+    with pytest.raises(ValueError, match=r"V_max .*must be in"):
         pf.CurrentGains(V_max=1.0)
     with pytest.raises(TypeError, match="gamma_V must be a real number"):
         pf.CurrentGains(gamma_V="fast")

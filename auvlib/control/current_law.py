@@ -157,7 +157,13 @@ class CurrentGains(CorrectedGains):
             self,
             "V_max",
             validate.real(
-                "V_max", self.V_max, 0.0, self.u_d, lo_open=True, hi_open=True, unit="m/s"
+                f"V_max (below u_d = {self.u_d:g} m/s)",
+                self.V_max,
+                0.0,
+                self.u_d,
+                lo_open=True,
+                hi_open=True,
+                unit="m/s",
             ),
         )
         object.__setattr__(
